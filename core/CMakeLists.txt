@@ -98,6 +98,7 @@ add_library(anchorlab_core STATIC
   anchorlab/sim/scenario_player.cpp
   anchorlab/sim/builtin_scenarios.cpp
   anchorlab/sim/scenario_variants.cpp
+  anchorlab/sim/scenario_frame_source.cpp
 )
 add_library(anchorlab::core ALIAS anchorlab_core)
 target_include_directories(anchorlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,21 +2,14 @@
 
 #include <string>
 
+#include <anchorlab/sensing/camera_intrinsics.hpp>
+
 #include <Eigen/Geometry>
 
 namespace anchorlab::sim {
 
-/// Pinhole intrinsics of one image stream, pixels. Pixel (u, v) has its centre at (u, v); a
-/// camera-frame point (x, y, z) (optical frame: x right, y down, z forward, metres) projects to
-/// u = fx·x/z + cx, v = fy·y/z + cy.
-struct CameraIntrinsics {
-  int width = 0;
-  int height = 0;
-  double fx = 0.0;
-  double fy = 0.0;
-  double cx = 0.0;
-  double cy = 0.0;
-};
+/// The intrinsics type is the sensing one; the simulator renders with it.
+using sensing::CameraIntrinsics;
 
 /// The Kinect v2 streams as kinect2_bridge publishes them (iai_kinect2's default calibration):
 /// - `sd`: the depth/IR camera, 512×424, fx = fy = 365.46, cx = 254.88, cy = 205.40;

@@ -1,0 +1,43 @@
+#include <anchorlab/sim/scenario_frame_source.hpp>
+
+namespace anchorlab::sim {
+
+ScenarioFrameSource::ScenarioFrameSource(Scenario scenario, std::optional<std::uint64_t> seed)
+    : player_(std::move(scenario), seed),
+      renderer_(kinect2Preset(player_.scenario().camera_preset), player_.scenario().camera,
+                player_.scenario().noise) {}
+
+bool ScenarioFrameSource::next(sensing::RgbdFrame& frame) {
+  if (next_ >= player_.frameCount()) {
+    return false;
+  }
+  renderFrame(next_, frame);
+  ++next_;
+  return true;
+}
+
+void ScenarioFrameSource::renderFrame(std::size_t index, sensing::RgbdFrame& frame) const {
+  const double time_s = player_.frameTime(index);
+  const Scene scene = player_.sceneAt(time_s);
+  frame = toRgbdFrame(renderer_.render(scene, player_.seed(), index), scene, time_s);
+}
+
+sensing::RgbdFrame toRgbdFrame(const RenderedFrame& rendered, const Scene& scene, double time_s) {
+  sensing::RgbdFrame frame;
+  frame.time_s = time_s;
+  frame.intrinsics = rendered.intrinsics;
+  frame.camera_to_target = rendered.world_to_camera.inverse();
+  frame.target_frame = "world";
+  frame.bgr = rendered.bgr;
+  frame.depth_mm = rendered.depth_mm;
+  frame.points = rendered.points;
+  frame.truth.instance = rendered.instance;
+  frame.truth.visible_fraction = rendered.visible_fraction;
+  for (const SceneObject& object : scene.objects) {
+    frame.truth.object_ids.push_back(object.id);
+    frame.truth.class_labels.push_back(object.class_label);
+  }
+  return frame;
+}
+
+}  // namespace anchorlab::sim
