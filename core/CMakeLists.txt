@@ -41,6 +41,21 @@ anchorlab_embed_text(${model_text} ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_
                      anchorlab::pipeline::detail kDefaultModelText)
 anchorlab_embed_text(${sidecar_text} ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_model_sidecar.cpp
                      anchorlab::pipeline::detail kDefaultModelSidecarText)
+# The shipped feature classifier, when models/classifier/default.yml exists
+# (classification/classifier_choice).
+set(ANCHORLAB_DEFAULT_CLASSIFIER ${PROJECT_SOURCE_DIR}/models/classifier/default.yml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/classifier)
+set(classifier_text ${ANCHORLAB_EMPTY_TEXT})
+set(classifier_sidecar_text ${ANCHORLAB_EMPTY_TEXT})
+if(EXISTS ${ANCHORLAB_DEFAULT_CLASSIFIER} AND EXISTS ${ANCHORLAB_DEFAULT_CLASSIFIER}.meta.json)
+  set(classifier_text ${ANCHORLAB_DEFAULT_CLASSIFIER})
+  set(classifier_sidecar_text ${ANCHORLAB_DEFAULT_CLASSIFIER}.meta.json)
+endif()
+anchorlab_embed_text(${classifier_text} ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier.cpp
+                     anchorlab::classification::detail kDefaultClassifierText)
+anchorlab_embed_text(${classifier_sidecar_text}
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier_sidecar.cpp
+                     anchorlab::classification::detail kDefaultClassifierSidecarText)
 configure_file(anchorlab/common/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
 add_library(anchorlab_core STATIC
@@ -76,6 +91,18 @@ add_library(anchorlab_core STATIC
   anchorlab/learning/label_store.cpp
   anchorlab/learning/label_store_csv.cpp
   anchorlab/learning/oracle_labeller.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier_sidecar.cpp
+  anchorlab/classification/segment_patch.cpp
+  anchorlab/classification/segment_features.cpp
+  anchorlab/classification/feature_classifier.cpp
+  anchorlab/classification/classifier_io.cpp
+  anchorlab/classification/classifier_trainer.cpp
+  anchorlab/classification/simulated_segments.cpp
+  anchorlab/classification/segment_directory.cpp
+  anchorlab/classification/dnn_classifier.cpp
+  anchorlab/classification/fallback_classifier.cpp
+  anchorlab/classification/classifier_choice.cpp
   anchorlab/pipeline/percept_sequence.cpp
   anchorlab/pipeline/builtin_sequence.cpp
   anchorlab/pipeline/snapshot.cpp

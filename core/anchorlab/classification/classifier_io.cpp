@@ -1,0 +1,184 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core/persistence.hpp>
+#include <unistd.h>
+
+#include <anchorlab/classification/classifier_io.hpp>
+#include <anchorlab/classification/segment_features.hpp>
+#include <anchorlab/common/atomic_file.hpp>
+#include <anchorlab/common/error.hpp>
+
+namespace anchorlab::classification {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kForestNode = "opencv_ml_rtrees";
+
+json metadataToJson(const ClassifierMetadata& m) {
+  json j = {{"kind", m.kind},
+            {"labels", m.labels},
+            {"feature_layout_version", m.feature_layout_version},
+            {"feature_count", m.feature_count},
+            {"training_source", m.training_source},
+            {"training_samples", m.training_samples},
+            {"training_counts", m.training_counts},
+            {"split_seed", m.split_seed},
+            {"created", m.created},
+            {"anchorlab_version", m.anchorlab_version}};
+  if (m.metrics) {
+    j["metrics"] = {{"accuracy", m.metrics->accuracy},
+                    {"samples", m.metrics->samples},
+                    {"confusion", m.metrics->confusion}};
+  } else {
+    j["metrics"] = nullptr;
+  }
+  return j;
+}
+
+ClassifierMetadata metadataFromJson(const json& j) {
+  ClassifierMetadata m;
+  m.kind = j.at("kind").get<std::string>();
+  m.labels = j.at("labels").get<std::vector<std::string>>();
+  m.feature_layout_version = j.at("feature_layout_version").get<int>();
+  m.feature_count = j.at("feature_count").get<int>();
+  m.training_source = j.value("training_source", "");
+  m.training_samples = j.value("training_samples", std::size_t{0});
+  m.training_counts = j.value("training_counts", std::map<std::string, std::size_t>{});
+  m.split_seed = j.value("split_seed", std::uint64_t{0});
+  m.created = j.value("created", "");
+  m.anchorlab_version = j.value("anchorlab_version", "");
+  if (j.contains("metrics") && !j.at("metrics").is_null()) {
+    const json& metrics = j.at("metrics");
+    m.metrics = ClassifierMetrics{
+        metrics.at("accuracy").get<double>(), metrics.value("samples", std::size_t{0}),
+        metrics.value("confusion", std::vector<std::vector<std::size_t>>{})};
+  }
+  return m;
+}
+
+ClassifierMetadata parseSidecar(const std::string& text, const std::string& name) {
+  ClassifierMetadata metadata;
+  try {
+    metadata = metadataFromJson(json::parse(text));
+  } catch (const std::exception& e) {
+    throw InputError(name + ": invalid classifier sidecar: " + e.what());
+  }
+  if (metadata.kind != "random_forest") {
+    throw InputError(name + ": kind '" + metadata.kind +
+                     "' is not a feature classifier (expected random_forest)");
+  }
+  if (metadata.feature_layout_version != kFeatureLayoutVersion ||
+      metadata.feature_count != kFeatureCount) {
+    throw InputError(name + ": feature layout " + std::to_string(metadata.feature_layout_version) +
+                     " with " + std::to_string(metadata.feature_count) +
+                     " features; this anchorlab computes layout " +
+                     std::to_string(kFeatureLayoutVersion) + " with " +
+                     std::to_string(kFeatureCount) + " (retrain with anchorlab train-classifier)");
+  }
+  if (metadata.labels.empty()) {
+    throw InputError(name + ": no labels");
+  }
+  return metadata;
+}
+
+LoadedClassifier loadFromStorage(const std::string& name, const std::string* text,
+                                 ClassifierMetadata metadata) {
+  cv::FileStorage storage;
+  try {
+    const bool opened = text ? storage.open(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY)
+                             : storage.open(name, cv::FileStorage::READ);
+    if (!opened) {
+      throw InputError(name + ": cannot open as an OpenCV FileStorage model");
+    }
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": not an OpenCV FileStorage model (" + e.err + ")");
+  }
+  const cv::FileNode top = storage.getFirstTopLevelNode();
+  if (top.name() != kForestNode) {
+    throw InputError(name + ": top node '" + top.name() +
+                     "' is not a feature classifier (expected " + kForestNode + ")");
+  }
+  cv::Ptr<cv::ml::RTrees> forest = cv::ml::RTrees::create();
+  try {
+    forest->read(top);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": corrupt random forest (" + e.err + ")");
+  }
+  if (!forest->isTrained()) {
+    throw InputError(name + ": random forest is empty or untrained");
+  }
+  LoadedClassifier loaded;
+  try {
+    loaded.classifier = std::make_shared<FeatureClassifier>(forest, metadata.labels, name);
+  } catch (const std::exception& e) {
+    throw InputError(name + ": " + e.what());
+  }
+  loaded.metadata = std::move(metadata);
+  return loaded;
+}
+
+}  // namespace
+
+std::string classifierSidecarPath(const std::string& model_path) {
+  return model_path + ".meta.json";
+}
+
+LoadedClassifier loadFeatureClassifier(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(path + ": no such classifier model file");
+  }
+  const std::string sidecar = classifierSidecarPath(path);
+  std::ifstream in(sidecar);
+  if (!in) {
+    throw InputError(sidecar + ": missing; a feature classifier needs its sidecar (the labels)");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadFromStorage(path, nullptr, parseSidecar(text.str(), sidecar));
+}
+
+LoadedClassifier loadFeatureClassifierFromText(const std::string& model_text,
+                                               const std::string& sidecar_text,
+                                               const std::string& name) {
+  return loadFromStorage(name, &model_text, parseSidecar(sidecar_text, name + ".meta.json"));
+}
+
+void saveFeatureClassifier(const FeatureClassifier& classifier, const ClassifierMetadata& metadata,
+                           const std::string& path) {
+  namespace fs = std::filesystem;
+  // OpenCV picks the format from the extension, so the temporary keeps it.
+  const fs::path target(path);
+  const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".tmp" +
+                                                     std::to_string(static_cast<long>(::getpid())) +
+                                                     target.extension().string());
+  try {
+    classifier.model()->save(temporary.string());
+  } catch (const cv::Exception& e) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw InputError(path + ": cannot write model (" + e.err + ")");
+  }
+  ClassifierMetadata sidecar = metadata;
+  sidecar.labels = classifier.labels();
+  sidecar.feature_layout_version = kFeatureLayoutVersion;
+  sidecar.feature_count = kFeatureCount;
+  try {
+    writeFileAtomically(classifierSidecarPath(path), metadataToJson(sidecar).dump(2) + "\n");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  std::error_code error;
+  fs::rename(temporary, target, error);
+  if (error) {
+    fs::remove(temporary, error);
+    throw InputError(path + ": cannot write model (" + error.message() + ")");
+  }
+}
+
+}  // namespace anchorlab::classification

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <anchorlab/classification/classifier_metadata.hpp>
+#include <anchorlab/classification/feature_classifier.hpp>
+#include <anchorlab/classification/labelled_segment.hpp>
+
+namespace anchorlab::classification {
+
+/// Training parameters of the feature classifier's random forest.
+struct ForestParams {
+  /// Trees in the forest (each one vote).
+  int tree_count = 60;
+  /// Deepest split of a tree.
+  int max_depth = 12;
+  /// A node with fewer training segments than this is not split.
+  int min_sample_count = 2;
+  /// Features tried at each split; 0 takes √(feature count), OpenCV's default.
+  int active_var_count = 0;
+};
+
+/// Indices of a stratified split: per label, `train_fraction` of its segments (rounded, at
+/// least one when the label has two or more) train, the rest test; shuffled by `seed`.
+struct StratifiedSplit {
+  std::vector<std::size_t> train;
+  std::vector<std::size_t> test;
+};
+
+/// Splits `segments` by label. Deterministic for `seed`. Throws std::invalid_argument for a
+/// fraction outside (0, 1].
+StratifiedSplit stratifiedSplit(const std::vector<LabelledSegment>& segments, double train_fraction,
+                                std::uint64_t seed);
+
+/// The sorted distinct labels of `segments`.
+std::vector<std::string> labelsOf(const std::vector<LabelledSegment>& segments);
+
+/// Trains a feature classifier on the segments at `indices` (all when empty) over `labels`
+/// (labelsOf(segments) when empty). Throws std::invalid_argument for no segments, a segment
+/// whose label is not in `labels`, or bad parameters; std::runtime_error naming the segment's
+/// source when its features cannot be computed.
+std::shared_ptr<FeatureClassifier> trainFeatureClassifier(
+    const std::vector<LabelledSegment>& segments, const std::vector<std::size_t>& indices,
+    std::vector<std::string> labels, const ForestParams& params);
+
+/// Accuracy and confusion matrix (over `labels`, rows true, columns answered) of `classifier`
+/// on the segments at `indices`. A segment whose answer is empty or outside `labels` counts as
+/// wrong and is left out of the matrix.
+ClassifierMetrics evaluateClassifier(const Classifier& classifier,
+                                     const std::vector<LabelledSegment>& segments,
+                                     const std::vector<std::size_t>& indices,
+                                     const std::vector<std::string>& labels);
+
+/// The most likely label of a distribution (the first of equals in label order), or "" when
+/// it is empty.
+std::string topLabel(const ClassDistribution& distribution);
+
+}  // namespace anchorlab::classification
