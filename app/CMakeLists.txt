@@ -5,6 +5,7 @@ add_executable(anchorlab
   config_command.cpp
   label_command.cpp
   train_command.cpp
+  train_classifier_command.cpp
   gui_command.cpp
 )
 target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_ui Qt5::Widgets anchorlab_warnings)

@@ -27,7 +27,9 @@ void configureParser(QCommandLineParser& parser) {
       "  config  check a configuration and print every key in force (anchorlab config --help)\n"
       "  label   label decisions on simulated scenarios into a label store (anchorlab label "
       "--help)\n"
-      "  train   train and evaluate matchers on label stores (anchorlab train --help)");
+      "  train   train and evaluate matchers on label stores (anchorlab train --help)\n"
+      "  train-classifier  train and evaluate the feature classifier on labelled segments "
+      "(anchorlab train-classifier --help)");
   parser.addHelpOption();
   parser.addVersionOption();
   addCommonOptions(parser);

@@ -8,6 +8,7 @@
 #include "gui_command.hpp"
 #include "label_command.hpp"
 #include "run_command.hpp"
+#include "train_classifier_command.hpp"
 #include "train_command.hpp"
 
 int main(int argc, char** argv) {
@@ -16,7 +17,9 @@ int main(int argc, char** argv) {
   const std::pair<const char*, Verb> kVerbs[] = {{"run", anchorlab::app::runCommand},
                                                  {"config", anchorlab::app::configCommand},
                                                  {"label", anchorlab::app::labelCommand},
-                                                 {"train", anchorlab::app::trainCommand}};
+                                                 {"train", anchorlab::app::trainCommand},
+                                                 {"train-classifier",
+                                                  anchorlab::app::trainClassifierCommand}};
   for (const auto& [name, command] : kVerbs) {
     if (verb == name) {
       // Headless verbs need no display: a QCoreApplication is enough for argument parsing.

@@ -29,6 +29,33 @@ perception:
     # The box spans these quantiles of the points per axis (and 1 - it), ignoring a few
     # flying pixels; 0 takes plain min / max.
     box_quantile: 0.02
+  # The class of a segment (pclass, φclass) from its image patch, mask and attributes.
+  classifier:
+    # default (the feature classifier shipped as models/classifier/default.yml), none,
+    # feature:PATH (a model saved by anchorlab train-classifier) or dnn:MODEL[,LABELS]
+    # (ONNX, Caffe, TensorFlow or Darknet through OpenCV dnn, with a labels file; without
+    # one, MODEL's path with .labels, .names or .txt).
+    model: default
+    # The shipped feature classifier answers where the chosen one fails, answers nothing or
+    # answers a label outside known_labels, and stands in for a model that does not load.
+    fallback: true
+    # Labels the rest of the system knows, comma-separated; empty: the shipped classifier's
+    # (plus a feature:PATH model's own).
+    known_labels: ""
+    # Input of a DNN model.
+    dnn:
+      # Caffe .prototxt / Darknet .cfg / TensorFlow .pbtxt; empty: beside the model.
+      config: ""
+      input_width: 224
+      input_height: 224
+      # Subtracted from each pixel (0-255); also fills the background outside the mask.
+      mean: {b: 0, g: 0, r: 0}
+      # Multiplies each value after the mean (1/255 = 0.00392156862745098 for [0, 1] inputs).
+      scale: 1.0
+      # The network takes RGB rather than BGR.
+      swap_rb: false
+      # auto (unless the output already sums to 1), always or never.
+      softmax: auto
 
 simulation:
   # Oracle segmentation: the simulator's true masks become percepts.

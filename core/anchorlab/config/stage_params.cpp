@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/config/stage_params.hpp>
 
@@ -44,6 +46,46 @@ void readTraining(const Config& config, learning::TrainingParams& params) {
   reader.finish();
 }
 
+void readClassifier(const Config& config, classification::ClassifierChoice& choice) {
+  SectionReader dnn(config, "perception.classifier.dnn");
+  dnn.read("config", choice.dnn.config_path);
+  dnn.read("input_width", choice.dnn.input_width);
+  dnn.read("input_height", choice.dnn.input_height);
+  std::vector<double> mean;
+  dnn.readNamedNumbers("mean", {"b", "g", "r"}, mean);
+  choice.dnn.mean_bgr = cv::Scalar(mean[0], mean[1], mean[2]);
+  dnn.read("scale", choice.dnn.scale);
+  dnn.read("swap_rb", choice.dnn.swap_rb);
+  dnn.read("softmax", choice.dnn.softmax);
+  dnn.finish();
+  SectionReader reader(config, "perception.classifier");
+  reader.read("model", choice.model);
+  reader.read("fallback", choice.fallback);
+  std::string known;
+  reader.read("known_labels", known);
+  reader.section("dnn");
+  reader.finish();
+  classification::checkClassifierModel(choice.model,
+                                       config.source() + ": perception.classifier.model");
+  choice.known_labels.clear();
+  for (std::size_t begin = 0; begin <= known.size();) {
+    const std::size_t end = std::min(known.find(',', begin), known.size());
+    const std::string label = known.substr(begin, end - begin);
+    const auto first = label.find_first_not_of(' ');
+    if (first != std::string::npos) {
+      choice.known_labels.push_back(label.substr(first, label.find_last_not_of(' ') - first + 1));
+    }
+    begin = end + 1;
+  }
+  const auto& d = choice.dnn;
+  if (d.input_width < 1 || d.input_height < 1 ||
+      (d.softmax != "auto" && d.softmax != "always" && d.softmax != "never")) {
+    throw InputError(config.source() +
+                     ": perception.classifier.dnn: input size must be ≥ 1 and softmax one of "
+                     "auto, always, never");
+  }
+}
+
 void readOracle(const Config& config, sim::OracleSegmenter::Params& params) {
   SectionReader attributes(config, "perception.attributes");
   attributes.read("min_points", params.attributes.min_points);
@@ -51,6 +93,7 @@ void readOracle(const Config& config, sim::OracleSegmenter::Params& params) {
   attributes.finish();
   SectionReader perception(config, "perception");
   perception.section("attributes");
+  perception.section("classifier");
   perception.finish();
   SectionReader oracle(config, "simulation.oracle");
   oracle.read("min_visible_fraction", params.min_visible_fraction);
@@ -72,6 +115,7 @@ StageParams readStageParams(const Config& config) {
   readMatching(config, params);
   readTraining(config, params.training);
   readOracle(config, params.oracle);
+  readClassifier(config, params.classifier);
   SectionReader replay(config, "replay");
   replay.read("speed", params.replay.speed);
   replay.finish();

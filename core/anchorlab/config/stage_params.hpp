@@ -2,6 +2,7 @@
 
 #include <anchorlab/anchoring/anchoring_system.hpp>
 #include <anchorlab/anchoring/rule_matcher.hpp>
+#include <anchorlab/classification/classifier_choice.hpp>
 #include <anchorlab/config/config.hpp>
 #include <anchorlab/learning/matcher_trainer.hpp>
 #include <anchorlab/sim/oracle_segmenter.hpp>
@@ -23,6 +24,8 @@ struct StageParams {
   learning::TrainingParams training;
   /// The oracle segmentation, with the attribute extractor's parameters inside.
   sim::OracleSegmenter::Params oracle;
+  /// perception.classifier: which classifier perception runs, and its fallback.
+  classification::ClassifierChoice classifier;
   ReplayParams replay;
 };
 

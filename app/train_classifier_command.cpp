@@ -1,0 +1,238 @@
+#include "train_classifier_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <map>
+
+#include <QCommandLineParser>
+#include <nlohmann/json.hpp>
+
+#include <anchorlab/classification/classifier_io.hpp>
+#include <anchorlab/classification/classifier_trainer.hpp>
+#include <anchorlab/classification/segment_directory.hpp>
+#include <anchorlab/classification/simulated_segments.hpp>
+#include <anchorlab/common/atomic_file.hpp>
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/common/version.hpp>
+#include <anchorlab/config/stage_params.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/scenario_variants.hpp>
+
+namespace anchorlab::app {
+namespace {
+
+using classification::LabelledSegment;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+int wholeNumber(const QCommandLineParser& parser, const char* option, int minimum) {
+  bool ok = false;
+  const int value = parser.value(option).toInt(&ok);
+  if (!ok || value < minimum) {
+    throw InputError(std::string("--") + option + ": expected a whole number ≥ " +
+                     std::to_string(minimum));
+  }
+  return value;
+}
+
+void printConfusion(const std::vector<std::string>& labels,
+                    const classification::ClassifierMetrics& metrics) {
+  std::printf("confusion (rows: true label, columns: answered):\n%-10s", "");
+  for (const std::string& label : labels) {
+    std::printf(" %7.7s", label.c_str());
+  }
+  std::printf("\n");
+  for (std::size_t t = 0; t < labels.size(); ++t) {
+    std::printf("%-10.10s", labels[t].c_str());
+    for (std::size_t p = 0; p < labels.size(); ++p) {
+      std::printf(" %7zu", metrics.confusion[t][p]);
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+int trainClassifierCommand(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Trains the feature classifier (a random forest over colour histogram and shape "
+      "features) on labelled segments: simulated ones (every object at least 30 % visible in "
+      "every 5th frame of a scenario) and / or a segment directory (models/README.md). "
+      "Evaluates it on a stratified 70/30 split and prints the held-out accuracy and the "
+      "confusion matrix; --out saves the model trained on the 70 %.");
+  parser.addHelpOption();
+  parser.addPositionalArgument("train-classifier", "The train-classifier verb.");
+  parser.addOption({"scenario",
+                    "Simulated segments from a shipped scenario by name, a scenario file, or "
+                    "'all' (every shipped scenario). May be given more than once.",
+                    "NAME|FILE|all"});
+  parser.addOption({"variants",
+                    "Randomised variants of each scenario (colours, poses, light, seeds); "
+                    "variant 0 is the scenario itself. Default 1.",
+                    "N", "1"});
+  parser.addOption({"segments",
+                    "A directory of labelled segments (segments.csv + RGBA PNGs). May be "
+                    "given more than once.",
+                    "DIR"});
+  parser.addOption({"seed", "Seed of the stratified 70/30 split (default 1).", "S", "1"});
+  parser.addOption({"trees", "Trees in the random forest (default 60).", "N", "60"});
+  parser.addOption({"out", "Save the model (OpenCV FileStorage) and its sidecar.", "MODEL.yml"});
+  parser.addOption({"json", "Also write the figures as JSON to FILE.", "FILE"});
+  parser.addOption(
+      {"export-segments", "Also write every segment used as a segment directory.", "DIR"});
+  parser.addOption({"config", "YAML file laid over the defaults (perception.attributes).", "FILE"});
+  if (!parser.parse(arguments)) {
+    std::fprintf(stderr, "anchorlab train-classifier: %s\n", qPrintable(parser.errorText()));
+    return 2;
+  }
+  if (parser.isSet("help")) {
+    std::fputs(qPrintable(parser.helpText()), stdout);
+    return 0;
+  }
+  try {
+    if (!parser.isSet("scenario") && !parser.isSet("segments")) {
+      throw InputError(
+          "give --scenario and / or --segments (see anchorlab train-classifier --help)");
+    }
+    const int variants = wholeNumber(parser, "variants", 1);
+    classification::ForestParams forest;
+    forest.tree_count = wholeNumber(parser, "trees", 1);
+    bool ok = false;
+    const std::uint64_t seed = parser.value("seed").toULongLong(&ok);
+    if (!ok) {
+      throw InputError("--seed: expected a whole number ≥ 0");
+    }
+    const config::StageParams params = config::readStageParams(
+        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
+                               : config::Config::defaults());
+    classification::SimulatedSegmentParams simulated;
+    simulated.attributes = params.oracle.attributes;
+
+    // Every input is read before anything is trained or written.
+    std::vector<sim::Scenario> scenarios;
+    for (const QString& name : parser.values("scenario")) {
+      if (name == "all") {
+        for (const std::string& builtin : sim::builtinScenarioNames()) {
+          scenarios.push_back(sim::builtinScenario(builtin));
+        }
+      } else {
+        scenarios.push_back(sim::resolveScenario(name.toStdString()));
+      }
+    }
+    std::vector<LabelledSegment> segments;
+    std::string sources;
+    for (const QString& directory : parser.values("segments")) {
+      auto more = classification::readSegmentDirectory(directory.toStdString());
+      std::printf("%-32s %6zu segments\n", qPrintable(directory), more.size());
+      std::move(more.begin(), more.end(), std::back_inserter(segments));
+      sources += (sources.empty() ? "" : ", ") + directory.toStdString();
+    }
+    const auto render_start = Clock::now();
+    for (const sim::Scenario& scenario : scenarios) {
+      for (int v = 0; v < variants; ++v) {
+        const sim::Scenario variant = sim::scenarioVariant(scenario, static_cast<std::uint64_t>(v));
+        auto more = classification::simulatedSegments(variant, simulated);
+        std::printf("%-32s %6zu segments\n", variant.source.c_str(), more.size());
+        std::fflush(stdout);
+        std::move(more.begin(), more.end(), std::back_inserter(segments));
+      }
+      sources += (sources.empty() ? "" : ", ") + scenario.source;
+    }
+    if (!scenarios.empty()) {
+      std::printf("simulated segments rendered in %.1f s\n", secondsSince(render_start));
+      sources += " (" + std::to_string(variants) + " variant" + (variants > 1 ? "s" : "") +
+                 " each, every " + std::to_string(simulated.frame_stride) + "th frame)";
+    }
+    const std::vector<std::string> labels = classification::labelsOf(segments);
+    if (labels.size() < 2) {
+      throw InputError(sources + ": segments of at least two labels are needed, got " +
+                       std::to_string(labels.size()));
+    }
+    if (parser.isSet("export-segments")) {
+      classification::writeSegmentDirectory(parser.value("export-segments").toStdString(),
+                                            segments);
+      std::printf("exported %zu segments to %s\n", segments.size(),
+                  qPrintable(parser.value("export-segments")));
+    }
+
+    const classification::StratifiedSplit split =
+        classification::stratifiedSplit(segments, 0.7, seed);
+    std::map<std::string, std::size_t> counts;
+    std::map<std::string, std::size_t> train_counts;
+    for (const LabelledSegment& segment : segments) {
+      ++counts[segment.label];
+    }
+    for (std::size_t index : split.train) {
+      ++train_counts[segments[index].label];
+    }
+    std::printf("\n%zu segments, %zu labels (", segments.size(), labels.size());
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      std::printf("%s%s %zu", i ? ", " : "", labels[i].c_str(), counts[labels[i]]);
+    }
+    std::printf("); stratified 70/30 split, seed %llu: %zu train, %zu test\n",
+                static_cast<unsigned long long>(seed), split.train.size(), split.test.size());
+
+    const auto train_start = Clock::now();
+    const auto classifier =
+        classification::trainFeatureClassifier(segments, split.train, labels, forest);
+    const double training_seconds = secondsSince(train_start);
+    const auto test_start = Clock::now();
+    const classification::ClassifierMetrics metrics =
+        classification::evaluateClassifier(*classifier, segments, split.test, labels);
+    const double classify_ms =
+        split.test.empty() ? 0.0 : secondsSince(test_start) * 1e3 / split.test.size();
+    std::printf("random forest of %d trees trained in %.1f s\n", classifier->treeCount(),
+                training_seconds);
+    std::printf("held-out accuracy %.4f (%zu test segments), %.3f ms per classify call\n",
+                metrics.accuracy, metrics.samples, classify_ms);
+    printConfusion(labels, metrics);
+
+    if (parser.isSet("json")) {
+      nlohmann::json document = {{"sources", sources},
+                                 {"segments", segments.size()},
+                                 {"labels", labels},
+                                 {"counts", counts},
+                                 {"split_seed", seed},
+                                 {"train", split.train.size()},
+                                 {"test", split.test.size()},
+                                 {"trees", classifier->treeCount()},
+                                 {"accuracy", metrics.accuracy},
+                                 {"confusion", metrics.confusion},
+                                 {"training_seconds", training_seconds},
+                                 {"classify_ms", classify_ms}};
+      writeFileAtomically(parser.value("json").toStdString(), document.dump(2) + "\n");
+    }
+    if (parser.isSet("out")) {
+      classification::ClassifierMetadata metadata;
+      metadata.training_source = sources;
+      metadata.training_samples = split.train.size();
+      metadata.training_counts = train_counts;
+      metadata.split_seed = seed;
+      metadata.metrics = metrics;
+      metadata.created = utcNow();
+      metadata.anchorlab_version = versionString();
+      const std::string out = parser.value("out").toStdString();
+      classification::saveFeatureClassifier(*classifier, metadata, out);
+      std::printf("saved %s\n", out.c_str());
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "anchorlab train-classifier: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace anchorlab::app
