@@ -136,5 +136,12 @@ set_target_properties(anchorlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # anchorlab_cloud: frames as PCL clouds. PCL templates are instantiated here only, so they do not
 # spread through the rest of the build.
-add_library(anchorlab_cloud STATIC anchorlab/cloud/organized_cloud.cpp)
+add_library(anchorlab_cloud STATIC
+  anchorlab/cloud/organized_cloud.cpp
+  anchorlab/cloud/sequence_layout.cpp
+  anchorlab/cloud/frame_file_names.cpp
+  anchorlab/cloud/intrinsics_estimate.cpp
+  anchorlab/cloud/pcd_frame_file.cpp
+  anchorlab/cloud/pcd_sequence_writer.cpp
+  anchorlab/cloud/pcd_sequence_source.cpp)
 target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVATE anchorlab_warnings)

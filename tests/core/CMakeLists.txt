@@ -32,6 +32,14 @@ gtest_discover_tests(anchorlab_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 target_link_libraries(anchorlab_core_tests PRIVATE SQLite::SQLite3)
 
 # PCL-bound tests in their own executable, so PCL's headers stay out of the main test binary.
-add_executable(anchorlab_cloud_tests cloud/organized_cloud_test.cpp)
+add_executable(anchorlab_cloud_tests
+  cloud/organized_cloud_test.cpp
+  cloud/frame_file_names_test.cpp
+  cloud/intrinsics_estimate_test.cpp
+  cloud/pcd_sequence_writer_test.cpp
+  cloud/pcd_sequence_source_test.cpp
+  cloud/pcd_sequence_kill_test.cpp)
 target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest_main anchorlab_warnings)
+# The real Kinect frame is read from the project's shared data folder (../shared/data).
+target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_cloud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

@@ -1,0 +1,243 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+
+#include <anchorlab/cloud/pcd_frame_file.hpp>
+
+namespace anchorlab::cloud {
+namespace {
+
+// PCL prints its own error for every file it cannot read; the source says it once, with the
+// file name and what it does about it, so PCL is quiet while a frame is read.
+class QuietPcl {
+ public:
+  QuietPcl() : previous_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(previous_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL previous_;
+};
+
+const pcl::PCLPointField* field(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const pcl::PCLPointField& f : cloud.fields) {
+    if (f.name == name) {
+      return &f;
+    }
+  }
+  return nullptr;
+}
+
+const pcl::PCLPointField* colourField(const pcl::PCLPointCloud2& cloud) {
+  const pcl::PCLPointField* rgba = field(cloud, "rgba");
+  return rgba != nullptr ? rgba : field(cloud, "rgb");
+}
+
+std::string fieldNames(const pcl::PCLPointCloud2& cloud) {
+  std::string names;
+  for (const pcl::PCLPointField& f : cloud.fields) {
+    names += (names.empty() ? "" : " ") + f.name;
+  }
+  return names;
+}
+
+// The header's promises a frame needs: organized, float x y z, a packed 4-byte colour.
+PcdFileCheck checkHeader(const pcl::PCLPointCloud2& cloud) {
+  PcdFileCheck check;
+  check.width = static_cast<int>(cloud.width);
+  check.height = static_cast<int>(cloud.height);
+  if (cloud.fields.empty()) {
+    check.problem = "not a readable PCD file";
+    return check;
+  }
+  for (const char* name : {"x", "y", "z"}) {
+    const pcl::PCLPointField* f = field(cloud, name);
+    if (f == nullptr || f->datatype != pcl::PCLPointField::FLOAT32 || f->count != 1) {
+      check.problem = std::string("wrong fields (") + fieldNames(cloud) + "): no FLOAT32 " + name;
+      return check;
+    }
+  }
+  const pcl::PCLPointField* colour = colourField(cloud);
+  if (colour == nullptr || colour->count != 1 ||
+      (colour->datatype != pcl::PCLPointField::FLOAT32 &&
+       colour->datatype != pcl::PCLPointField::UINT32)) {
+    check.problem = "wrong fields (" + fieldNames(cloud) + "): no rgb or rgba field";
+    return check;
+  }
+  if (cloud.height <= 1 || cloud.width <= 1) {
+    check.unorganized = true;
+    check.problem = "unorganized cloud (" + std::to_string(cloud.width) + "×" +
+                    std::to_string(cloud.height) +
+                    "); a frame needs an organized one (width × height, as a depth camera "
+                    "gives it)";
+    return check;
+  }
+  return check;
+}
+
+// Whether the body that follows the header at `data_idx` is all there, from the file's size
+// and, for binary compressed data, the two sizes that open the body.
+std::string checkBody(const pcl::PCLPointCloud2& cloud, int data_type, std::uint64_t data_idx,
+                      std::uint64_t file_size, const unsigned char* sizes) {
+  const std::uint64_t expected =
+      static_cast<std::uint64_t>(cloud.width) * cloud.height * cloud.point_step;
+  if (data_type == 1 && file_size < data_idx + expected) {
+    return "truncated: " + std::to_string(file_size > data_idx ? file_size - data_idx : 0) +
+           " of " + std::to_string(expected) + " data bytes";
+  }
+  if (data_type == 2) {
+    if (file_size < data_idx + 8 || sizes == nullptr) {
+      return "truncated: no compressed data";
+    }
+    std::uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, sizes, 4);
+    std::memcpy(&uncompressed, sizes + 4, 4);
+    if (uncompressed != expected) {
+      return "corrupt: " + std::to_string(uncompressed) +
+             " uncompressed bytes, the header "
+             "needs " +
+             std::to_string(expected);
+    }
+    if (file_size < data_idx + 8 + compressed) {
+      return "truncated: " + std::to_string(file_size - data_idx - 8) + " of " +
+             std::to_string(compressed) + " compressed bytes";
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+PcdFileCheck checkPcdFrameFile(const std::string& path) {
+  const QuietPcl quiet;
+  PcdFileCheck check;
+  pcl::PCLPointCloud2 cloud;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_idx = 0;
+  try {
+    if (pcl::PCDReader().readHeader(path, cloud, origin, orientation, version, data_type,
+                                    data_idx) != 0) {
+      check.problem = "not a readable PCD file";
+      return check;
+    }
+  } catch (const std::exception& e) {
+    check.problem = std::string("not a readable PCD file: ") + e.what();
+    return check;
+  }
+  check = checkHeader(cloud);
+  if (!check.problem.empty()) {
+    return check;
+  }
+  std::error_code error;
+  const std::uint64_t size = std::filesystem::file_size(path, error);
+  unsigned char sizes[8] = {};
+  bool have_sizes = false;
+  if (data_type == 2) {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(data_idx);
+    have_sizes = static_cast<bool>(in.read(reinterpret_cast<char*>(sizes), 8));
+  }
+  check.problem =
+      checkBody(cloud, data_type, data_idx, error ? 0 : size, have_sizes ? sizes : nullptr);
+  return check;
+}
+
+std::string readPcdFrame(const std::string& path, cv::Mat& points, cv::Mat& bgr) {
+  const QuietPcl quiet;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return "missing or unreadable";
+  }
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  pcl::PCLPointCloud2 cloud;
+  try {
+    pcl::PCDReader reader;
+    std::istringstream stream(content);
+    Eigen::Vector4f origin;
+    Eigen::Quaternionf orientation;
+    int version = 0, data_type = 0;
+    unsigned int data_idx = 0;
+    if (reader.readHeader(stream, cloud, origin, orientation, version, data_type, data_idx) != 0) {
+      return "not a readable PCD file";
+    }
+    const PcdFileCheck check = checkHeader(cloud);
+    if (!check.problem.empty()) {
+      return check.problem;
+    }
+    const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
+    const std::string body =
+        checkBody(cloud, data_type, data_idx, content.size(),
+                  content.size() >= std::uint64_t{data_idx} + 8 ? bytes + data_idx : nullptr);
+    if (!body.empty()) {
+      return body;
+    }
+    if (data_type == 0) {
+      stream.clear();
+      stream.seekg(data_idx);  // where PCL's own file reader starts the body, too
+    }
+    const int result = data_type == 0
+                           ? reader.readBodyASCII(stream, cloud, version)
+                           : reader.readBodyBinary(bytes, cloud, version, data_type == 2, data_idx);
+    if (result != 0 ||
+        cloud.data.size() < std::size_t{cloud.width} * cloud.height * cloud.point_step) {
+      return data_type == 0 ? "corrupt or truncated ASCII data" : "corrupt data";
+    }
+  } catch (const std::exception& e) {
+    return std::string("not a readable PCD file: ") + e.what();
+  }
+  const auto offset = [&cloud](const char* name) { return field(cloud, name)->offset; };
+  const std::uint32_t ox = offset("x"), oy = offset("y"), oz = offset("z");
+  const std::uint32_t oc = colourField(cloud)->offset;
+  const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
+  points.create(height, width, CV_32FC3);
+  bgr.create(height, width, CV_8UC3);
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < height; ++v) {
+    const std::uint8_t* row = cloud.data.data() + std::size_t{cloud.row_step} * v;
+    cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    cv::Vec3b* c = bgr.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < width; ++u) {
+      const std::uint8_t* point = row + std::size_t{cloud.point_step} * u;
+      float x, y, z;
+      std::memcpy(&x, point + ox, 4);
+      std::memcpy(&y, point + oy, 4);
+      std::memcpy(&z, point + oz, 4);
+      const bool valid = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && z > 0.f;
+      p[u] = valid ? cv::Vec3f(x, y, z) : cv::Vec3f(kNaN, kNaN, kNaN);
+      // PCL packs colour as 0xAARRGGBB in a little-endian 32-bit word: bytes b, g, r, a.
+      c[u] = cv::Vec3b(point[oc], point[oc + 1], point[oc + 2]);
+    }
+  }
+  return {};
+}
+
+cv::Mat depthFromPoints(const cv::Mat& points) {
+  cv::Mat depth(points.size(), CV_16UC1);
+  for (int v = 0; v < points.rows; ++v) {
+    const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    std::uint16_t* d = depth.ptr<std::uint16_t>(v);
+    for (int u = 0; u < points.cols; ++u) {
+      const float z_mm = p[u][2] * 1000.f;
+      d[u] = std::isfinite(z_mm) && z_mm > 0.f
+                 ? static_cast<std::uint16_t>(std::min(std::lround(z_mm), 65535L))
+                 : std::uint16_t{0};
+    }
+  }
+  return depth;
+}
+
+}  // namespace anchorlab::cloud
