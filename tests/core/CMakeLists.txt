@@ -21,6 +21,11 @@ add_executable(anchorlab_core_tests
   sim/scenario_test.cpp
   sim/scenario_player_test.cpp
   sim/builtin_scenarios_test.cpp
+  classification/segment_features_test.cpp
+  classification/feature_classifier_test.cpp
+  classification/segment_directory_test.cpp
+  classification/dnn_classifier_test.cpp
+  classification/fallback_classifier_test.cpp
 )
 target_link_libraries(anchorlab_core_tests PRIVATE anchorlab_test_support GTest::gtest_main
                       anchorlab_warnings)

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -49,6 +50,27 @@ std::string configBeside(const std::string& model) {
     return besideModel(model, {".prototxt"});
   }
   return {};
+}
+
+// OpenCV reads a Darknet .weights file without checking that it holds every weight the .cfg
+// asks for (a short file leaves the rest undefined), so compare its size with the layers'.
+void checkDarknetWeights(const std::string& path, cv::dnn::Net& net) {
+  std::ifstream in(path, std::ios::binary);
+  std::int32_t version[3] = {0, 0, 0};
+  in.read(reinterpret_cast<char*>(version), sizeof version);
+  const bool long_seen =
+      version[0] * 10 + version[1] >= 2 && version[0] < 1000 && version[1] < 1000;
+  std::uintmax_t expected = sizeof version + (long_seen ? 8 : 4);
+  for (const std::string& name : net.getLayerNames()) {
+    for (const cv::Mat& blob : net.getLayer(net.getLayerId(name))->blobs) {
+      expected += blob.total() * sizeof(float);
+    }
+  }
+  const std::uintmax_t size = fs::file_size(path);
+  if (size < expected) {
+    throw InputError(path + ": truncated Darknet weights: " + std::to_string(size) +
+                     " bytes, the .cfg's layers need " + std::to_string(expected));
+  }
 }
 
 }  // namespace
@@ -106,6 +128,9 @@ DnnClassifier::DnnClassifier(Params params)
   }
   if (network_->net.empty()) {
     throw InputError(model + ": cannot load DNN model (OpenCV read no layers)");
+  }
+  if (fs::path(model).extension() == ".weights") {
+    checkDarknetWeights(model, network_->net);
   }
   network_->net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   network_->net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
