@@ -162,5 +162,50 @@ expect_error "wrong config type" "anchoring.history_length: expected a value, go
 check "unknown option: exit 2" [ $? -eq 2 ]
 check "unknown option: named" contains "$work/err" "no-such-option"
 
+# train-classifier: the feature classifier from simulated segments and from a segment directory.
+check "--help lists train-classifier" contains "$work/help" "train-classifier"
+"$anchorlab" train-classifier --help >"$work/tc_help" 2>&1
+check "train-classifier --help lists --segments" contains "$work/tc_help" "--segments"
+"$anchorlab" train-classifier --scenario simple-occlusion --out "$work/cls.yml" --json "$work/cls.json" \
+  --export-segments "$work/segs" >"$work/tc.out" 2>&1
+check "train-classifier exits 0" [ $? -eq 0 ]
+check "train-classifier prints the held-out accuracy" contains "$work/tc.out" "held-out accuracy"
+check "train-classifier prints the confusion matrix" contains "$work/tc.out" "confusion (rows: true label"
+check "train-classifier saves a model" [ -s "$work/cls.yml" ]
+check "classifier sidecar matches its schema" validate classifier-metadata.schema.json "$work/cls.yml.meta.json"
+check "train-classifier JSON: 3 labels, accuracy >= 0.95" "$python" -c "
+import json,sys; r=json.load(open('$work/cls.json'))
+sys.exit(0 if r['labels']==['ball','block','cup'] and r['accuracy']>=0.95 and r['train']+r['test']==r['segments'] else 1)"
+check "train-classifier exports a segment directory" contains "$work/segs/segments.csv" "file,label,size_x_m,size_y_m,size_z_m"
+"$anchorlab" train-classifier --segments "$work/segs" --seed 3 --trees 10 --out "$work/cls2.yml" >"$work/tc2.out" 2>&1
+check "train-classifier from a segment directory" contains "$work/tc2.out" "random forest of 10 trees"
+expect_tc_error() {  # expect_tc_error NAME EXPECTED-TEXT ARGS...
+  local name=$1 text=$2; shift 2
+  rm -f "$work/tc_new.yml"
+  "$anchorlab" train-classifier "$@" --out "$work/tc_new.yml" >"$work/out" 2>"$work/err"
+  local code=$?
+  check "train-classifier $name: exit code != 0" [ $code -ne 0 ]
+  check "train-classifier $name: message" contains "$work/err" "$text"
+  check "train-classifier $name: one line" one_line "$work/err"
+  check "train-classifier $name: no model written" [ ! -e "$work/tc_new.yml" ]
+}
+expect_tc_error "no input" "give --scenario and / or --segments"
+expect_tc_error "bad variants" "--variants: expected a whole number" --scenario simple-occlusion --variants 0
+expect_tc_error "bad seed" "--seed: expected a whole number" --scenario simple-occlusion --seed minus
+expect_tc_error "unknown scenario" "no-such-game" --scenario no-such-game
+expect_tc_error "missing segment directory" "$work/nodir: no such segment directory" --segments "$work/nodir"
+mkdir -p "$work/badsegs"
+cp "$work/segs/$(sed -n 2p "$work/segs/segments.csv" | cut -d, -f1)" "$work/badsegs/a.png"
+printf 'file,label,size_x_m,size_y_m,size_z_m\na.png,cup,0.1,0.1,0.1\na.png,ball,0.1,wide,0.1\n' >"$work/badsegs/segments.csv"
+expect_tc_error "corrupt segments.csv" "$work/badsegs/segments.csv:3: size_y_m" --segments "$work/badsegs"
+printf 'file,label,size_x_m,size_y_m,size_z_m\na.png,cup,0.1,0.1,0.1\nb.png,ball,0.1,0.1,0.1\n' >"$work/badsegs/segments.csv"
+expect_tc_error "missing segment image" "$work/badsegs/b.png: no such image" --segments "$work/badsegs"
+printf 'not a png' >"$work/badsegs/b.png"
+expect_tc_error "corrupt segment image" "$work/badsegs/b.png" --segments "$work/badsegs"
+printf 'file,label,size_x_m,size_y_m,size_z_m\na.png,cup,0.1,0.1,0.1\n' >"$work/badsegs/segments.csv"
+expect_tc_error "one label only" "at least two labels" --segments "$work/badsegs"
+"$anchorlab" train-classifier --no-such-option >"$work/out" 2>"$work/err"
+check "train-classifier unknown option: exit 2" [ $? -eq 2 ]
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
