@@ -5,10 +5,12 @@ add_executable(anchorlab
   config_command.cpp
   label_command.cpp
   train_command.cpp
+  record_command.cpp
   train_classifier_command.cpp
   gui_command.cpp
 )
-target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_ui Qt5::Widgets anchorlab_warnings)
+target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_cloud anchorlab_ui Qt5::Widgets
+                      anchorlab_warnings)
 install(TARGETS anchorlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/anchorlab.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

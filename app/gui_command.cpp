@@ -29,7 +29,9 @@ void configureParser(QCommandLineParser& parser) {
       "--help)\n"
       "  train   train and evaluate matchers on label stores (anchorlab train --help)\n"
       "  train-classifier  train and evaluate the feature classifier on labelled segments "
-      "(anchorlab train-classifier --help)");
+      "(anchorlab train-classifier --help)\n"
+      "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "
+      "--help)");
   parser.addHelpOption();
   parser.addVersionOption();
   addCommonOptions(parser);

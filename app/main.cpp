@@ -7,6 +7,7 @@
 #include "config_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
+#include "record_command.hpp"
 #include "run_command.hpp"
 #include "train_classifier_command.hpp"
 #include "train_command.hpp"
@@ -14,12 +15,13 @@
 int main(int argc, char** argv) {
   const QString verb = argc > 1 ? QString(argv[1]) : QString();
   using Verb = int (*)(const QStringList&);
-  const std::pair<const char*, Verb> kVerbs[] = {{"run", anchorlab::app::runCommand},
-                                                 {"config", anchorlab::app::configCommand},
-                                                 {"label", anchorlab::app::labelCommand},
-                                                 {"train", anchorlab::app::trainCommand},
-                                                 {"train-classifier",
-                                                  anchorlab::app::trainClassifierCommand}};
+  const std::pair<const char*, Verb> kVerbs[] = {
+      {"run", anchorlab::app::runCommand},
+      {"config", anchorlab::app::configCommand},
+      {"label", anchorlab::app::labelCommand},
+      {"train", anchorlab::app::trainCommand},
+      {"train-classifier", anchorlab::app::trainClassifierCommand},
+      {"record", anchorlab::app::recordCommand}};
   for (const auto& [name, command] : kVerbs) {
     if (verb == name) {
       // Headless verbs need no display: a QCoreApplication is enough for argument parsing.

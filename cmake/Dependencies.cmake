@@ -16,7 +16,7 @@ target_link_libraries(anchorlab_opencv INTERFACE opencv_core opencv_imgproc open
 # PCL's config pulls in VTK's, and Debian's VTK 9.1 asks for MPI::MPI_C: find MPI (C is enabled
 # in project()) first, or configuring fails. Only the anchorlab_cloud target links PCL.
 find_package(MPI REQUIRED COMPONENTS C)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+find_package(PCL 1.13 REQUIRED COMPONENTS common features segmentation filters kdtree search sample_consensus io)
 add_library(anchorlab_pcl INTERFACE)
 target_include_directories(anchorlab_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(anchorlab_pcl INTERFACE ${PCL_LIBRARIES})

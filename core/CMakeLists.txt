@@ -69,6 +69,7 @@ add_library(anchorlab_core STATIC
   anchorlab/common/atomic_file.cpp
   anchorlab/config/config.cpp
   anchorlab/config/stage_params.cpp
+  anchorlab/config/segmentation_params_reader.cpp
   anchorlab/anchoring/color_histogram.cpp
   anchorlab/anchoring/color_grounding.cpp
   anchorlab/anchoring/similarity.cpp
@@ -109,6 +110,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/replay_runner.cpp
   anchorlab/pipeline/sequence_source.cpp
   anchorlab/pipeline/scenario_source.cpp
+  anchorlab/pipeline/perceiving_source.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/sim/scene.cpp
   anchorlab/sim/camera.cpp
@@ -117,6 +119,8 @@ add_library(anchorlab_core STATIC
   anchorlab/sim/renderer.cpp
   anchorlab/sim/oracle_segmenter.cpp
   anchorlab/perception/attribute_extractor.cpp
+  anchorlab/perception/segmentation_quality.cpp
+  anchorlab/perception/perception_pipeline.cpp
   anchorlab/sim/scenario.cpp
   anchorlab/sim/scenario_actions.cpp
   anchorlab/sim/scenario_timeline.cpp
@@ -143,5 +147,7 @@ add_library(anchorlab_cloud STATIC
   anchorlab/cloud/intrinsics_estimate.cpp
   anchorlab/cloud/pcd_frame_file.cpp
   anchorlab/cloud/pcd_sequence_writer.cpp
-  anchorlab/cloud/pcd_sequence_source.cpp)
+  anchorlab/cloud/pcd_sequence_source.cpp
+  anchorlab/cloud/segment_support.cpp
+  anchorlab/cloud/organized_segmenter.cpp)
 target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVATE anchorlab_warnings)

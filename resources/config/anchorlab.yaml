@@ -29,6 +29,38 @@ perception:
     # The box spans these quantiles of the points per axis (and 1 - it), ignoring a few
     # flying pixels; 0 takes plain min / max.
     box_quantile: 0.02
+  # Organized segmentation (PCL): integral-image normals, multi-plane segmentation with
+  # refinement, then Euclidean connected components over the points on no plane. Counts are
+  # for qHD (960x540) and scale with the frame's pixels when scale_counts is true.
+  segmentation:
+    # Normals: no smoothing across depth jumps larger than this factor x depth...
+    normal_max_depth_change_factor: 0.02
+    # ...over a window of this many pixels.
+    normal_smoothing_size: 10.0
+    # Planes (table, floor, walls): at least this many inliers...
+    plane_min_inliers: 3000
+    # ...neighbouring normals within this angle (degrees)...
+    plane_angular_threshold_deg: 2.0
+    # ...and plane offsets within this distance (metres).
+    plane_distance_threshold_m: 0.016
+    # Refinement grows planes over points within factor x distance threshold of them.
+    plane_refine_factor: 0.89
+    # Regions more curved than this are not planes.
+    plane_max_curvature: 0.01
+    # Objects: clusters of at least this many points...
+    cluster_min_points: 150
+    # ...whose neighbouring points are closer than this (metres)...
+    cluster_tolerance_m: 0.01
+    # ...and of which less than this fraction lies within the distance threshold of a plane.
+    cluster_max_plane_fraction: 0.8
+    scale_counts: true
+    # Only points inside this box (in the named target frame) become objects; frames in
+    # another frame (a camera without a known pose) are not cropped. The default is the
+    # simulator's table (1.2 x 0.8 m at z = 0) with a 5 cm margin, up to 0.8 m above it.
+    workspace:
+      frame: world
+      min_m: [-0.65, -0.45, -0.02]
+      max_m: [0.65, 0.45, 0.8]
   # The class of a segment (pclass, φclass) from its image patch, mask and attributes.
   classifier:
     # default (the feature classifier shipped as models/classifier/default.yml), none,

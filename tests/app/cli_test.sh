@@ -204,8 +204,56 @@ printf 'not a png' >"$work/badsegs/b.png"
 expect_tc_error "corrupt segment image" "$work/badsegs/b.png" --segments "$work/badsegs"
 printf 'file,label,size_x_m,size_y_m,size_z_m\na.png,cup,0.1,0.1,0.1\n' >"$work/badsegs/segments.csv"
 expect_tc_error "one label only" "at least two labels" --segments "$work/badsegs"
+"$anchorlab" train-classifier --segments "$work/segs" --evaluate default >"$work/tc_eval.out" 2>&1
+check "train-classifier --evaluate the shipped model" contains "$work/tc_eval.out" "builtin:models/classifier/default.yml"
+check "the shipped model on simulated segments" grep -qE "accuracy (0\.9[5-9]|1\.0)" "$work/tc_eval.out"
+head -c 2000 "$work/cls.yml" >"$work/cut_cls.yml"
+cp "$work/cls.yml.meta.json" "$work/cut_cls.yml.meta.json"
+expect_tc_error "truncated model to evaluate" "$work/cut_cls.yml" --segments "$work/segs" --evaluate "$work/cut_cls.yml"
+expect_tc_error "--evaluate with --out" "give --evaluate or --out, not both" --segments "$work/segs" --evaluate default
 "$anchorlab" train-classifier --no-such-option >"$work/out" 2>"$work/err"
 check "train-classifier unknown option: exit 2" [ $? -eq 2 ]
+
+# record: a scenario rendered into a PCD/PNG sequence directory; a foreign directory refused.
+check "--help lists record" contains "$work/help" "record "
+"$anchorlab" record --help >"$work/rec_help" 2>&1
+check "record --help lists --out" contains "$work/rec_help" "--out"
+"$anchorlab" record --scenario simple-occlusion --camera sd --frames 3 --out "$work/seq" >"$work/rec.out" 2>&1
+check "record exits 0" [ $? -eq 0 ]
+check "record prints frames and bytes" contains "$work/rec.out" "recorded 3 frames"
+check "record prints bytes" contains "$work/rec.out" " bytes, "
+check "record writes the frames" test -s "$work/seq/frame_000002.pcd" -a -s "$work/seq/frame_000002.png" -a -s "$work/seq/frame_000002_depth.png"
+check "record writes camera.yaml" contains "$work/seq/camera.yaml" "format: anchorlab-pcd-sequence"
+check "record writes the index" [ "$(wc -l <"$work/seq/frames.csv")" -eq 4 ]
+check "record writes organized compressed PCDs" "$python" -c "
+import sys; h=open('$work/seq/frame_000000.pcd','rb').read(400).decode('ascii','replace')
+sys.exit(0 if 'FIELDS x y z rgba' in h and 'WIDTH 512' in h and 'HEIGHT 424' in h and 'DATA binary_compressed' in h else 1)"
+"$anchorlab" record --scenario simple-occlusion --camera sd --duration 0.05 --out "$work/seq" >"$work/rec2.out" 2>&1
+check "record over a recording replaces it" contains "$work/rec2.out" "recorded 2 frames"
+check "record over a recording removes its old frames" [ ! -e "$work/seq/frame_000002.pcd" ]
+mkdir -p "$work/foreign" && echo "mine" >"$work/foreign/notes.txt"
+"$anchorlab" record --scenario simple-occlusion --frames 1 --out "$work/foreign" >"$work/out" 2>"$work/err"
+check "record into a foreign directory: exit 1" [ $? -eq 1 ]
+check "record into a foreign directory: message" contains "$work/err" "$work/foreign: not empty and not an anchorlab sequence"
+check "record into a foreign directory: --force named" contains "$work/err" "(--force writes into it anyway)"
+check "record into a foreign directory: one line" one_line "$work/err"
+check "record into a foreign directory: nothing written" [ "$(ls "$work/foreign")" = "notes.txt" ]
+"$anchorlab" record --scenario simple-occlusion --camera sd --frames 1 --out "$work/foreign" --force >/dev/null 2>&1
+check "record --force writes into it" [ -s "$work/foreign/frame_000000.pcd" ]
+check "record --force keeps the other files" contains "$work/foreign/notes.txt" "mine"
+expect_record_error() {  # expect_record_error NAME CODE EXPECTED-TEXT ARGS...
+  local name=$1 code=$2 text=$3; shift 3
+  "$anchorlab" record "$@" >"$work/out" 2>"$work/err"
+  check "record $name: exit $code" [ $? -eq "$code" ]
+  check "record $name: message" contains "$work/err" "$text"
+  check "record $name: one line" one_line "$work/err"
+}
+expect_record_error "without --out" 2 "--scenario and --out are required" --scenario simple-occlusion
+expect_record_error "bad --frames" 1 "--frames: expected a whole number ≥ 1, got '0'" --scenario simple-occlusion --frames 0 --out "$work/r1"
+expect_record_error "--frames and --duration" 1 "give --frames or --duration, not both" --scenario simple-occlusion --frames 2 --duration 1 --out "$work/r1"
+expect_record_error "bad --camera" 1 "--camera: expected sd or qhd, got 'hd'" --scenario simple-occlusion --camera hd --out "$work/r1"
+expect_record_error "unknown scenario" 1 "no-such-game" --scenario no-such-game --out "$work/r1"
+check "record errors write nothing" [ ! -e "$work/r1" ]
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -10,3 +10,8 @@ target_link_libraries(anchorlab_matching_bench PRIVATE anchorlab_test_support be
 add_executable(anchorlab_render_bench render_bench.cpp)
 target_link_libraries(anchorlab_render_bench PRIVATE anchorlab_test_support benchmark::benchmark
                       anchorlab_warnings)
+
+# Recorded sequences: bytes and write / read time per frame, sd and qhd (anchorlab_cloud).
+add_executable(anchorlab_pcd_sequence_bench pcd_sequence_bench.cpp)
+target_link_libraries(anchorlab_pcd_sequence_bench PRIVATE anchorlab_cloud benchmark::benchmark
+                      anchorlab_warnings)

@@ -166,7 +166,15 @@ std::string readPcdFrame(const std::string& path, cv::Mat& points, cv::Mat& bgr)
   pcl::PCLPointCloud2 cloud;
   try {
     pcl::PCDReader reader;
-    std::istringstream stream(content);
+    // PCL parses the header from a stream; a binary body is read from memory, so only an
+    // ASCII file's stream needs more than the header (and copying 8 MB of body costs ~3 ms).
+    const std::size_t data_line = content.find("\nDATA ");
+    const std::size_t header_end =
+        data_line == std::string::npos ? std::string::npos : content.find('\n', data_line + 1);
+    const bool ascii =
+        header_end != std::string::npos && content.compare(data_line + 6, 5, "ascii") == 0;
+    std::istringstream stream(
+        ascii || header_end == std::string::npos ? content : content.substr(0, header_end + 1));
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
     int version = 0, data_type = 0;

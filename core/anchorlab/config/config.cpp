@@ -229,6 +229,23 @@ void SectionReader::read(const std::string& key, std::vector<int>& value) {
   }
 }
 
+void SectionReader::read(const std::string& key, Eigen::Vector3d& value) {
+  const YAML::Node list = node(key);
+  if (!list.IsSequence() || list.size() != 3) {
+    throw InputError(config_.source() + ": " + keyPath(key) + ": expected a list of three numbers");
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    value[static_cast<Eigen::Index>(i)] = convert<double>(
+        list[i], config_.source(), keyPath(key) + "[" + std::to_string(i) + "]", "a number");
+  }
+}
+
+void SectionReader::read(const std::string& key, float& value) {
+  double wide = value;
+  read(key, wide);
+  value = static_cast<float>(wide);
+}
+
 void SectionReader::readNamedNumbers(const std::string& key, const std::vector<std::string>& names,
                                      std::vector<double>& values) {
   const YAML::Node map = node(key);

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
+
 namespace anchorlab::config {
 
 /// The configuration tree: the shipped defaults (resources/config/anchorlab.yaml, compiled in),
@@ -49,6 +51,9 @@ class SectionReader {
   void read(const std::string& key, bool& value);
   void read(const std::string& key, std::string& value);
   void read(const std::string& key, std::vector<int>& value);
+  void read(const std::string& key, float& value);
+  /// Reads a list of exactly three numbers (a point or extent, e.g. `[0.6, 0.4, 0.8]`).
+  void read(const std::string& key, Eigen::Vector3d& value);
   /// Reads a nested map whose keys must be exactly `names`, each a number.
   void readNamedNumbers(const std::string& key, const std::vector<std::string>& names,
                         std::vector<double>& values);

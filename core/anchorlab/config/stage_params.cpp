@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/config/segmentation_params_reader.hpp>
 #include <anchorlab/config/stage_params.hpp>
 
 namespace anchorlab::config {
@@ -94,6 +95,7 @@ void readOracle(const Config& config, sim::OracleSegmenter::Params& params) {
   SectionReader perception(config, "perception");
   perception.section("attributes");
   perception.section("classifier");
+  perception.section("segmentation");
   perception.finish();
   SectionReader oracle(config, "simulation.oracle");
   oracle.read("min_visible_fraction", params.min_visible_fraction);
@@ -115,6 +117,7 @@ StageParams readStageParams(const Config& config) {
   readMatching(config, params);
   readTraining(config, params.training);
   readOracle(config, params.oracle);
+  readSegmentationParams(config, params.segmentation);
   readClassifier(config, params.classifier);
   SectionReader replay(config, "replay");
   replay.read("speed", params.replay.speed);

@@ -5,6 +5,7 @@
 #include <anchorlab/classification/classifier_choice.hpp>
 #include <anchorlab/config/config.hpp>
 #include <anchorlab/learning/matcher_trainer.hpp>
+#include <anchorlab/perception/segmentation_params.hpp>
 #include <anchorlab/sim/oracle_segmenter.hpp>
 
 namespace anchorlab::config {
@@ -24,6 +25,8 @@ struct StageParams {
   learning::TrainingParams training;
   /// The oracle segmentation, with the attribute extractor's parameters inside.
   sim::OracleSegmenter::Params oracle;
+  /// perception.segmentation: the organized PCL segmentation.
+  perception::SegmentationParams segmentation;
   /// perception.classifier: which classifier perception runs, and its fallback.
   classification::ClassifierChoice classifier;
   ReplayParams replay;

@@ -20,6 +20,8 @@ class FrameSource {
   virtual std::string name() const = 0;
   /// Frames in the whole input (0 when unknown or endless).
   virtual std::size_t frameCount() const = 0;
+  /// Every ground-truth object id of the input, sorted (empty without ground truth).
+  virtual std::vector<std::string> truthIds() const { return {}; }
   /// The next frame into `frame`; false at the end. A source that skips a bad frame reports it
   /// through `warning()` and goes on with the next good one.
   virtual bool next(RgbdFrame& frame) = 0;

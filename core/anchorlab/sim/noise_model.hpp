@@ -9,7 +9,8 @@ struct NoiseModel {
   double depth_sigma_base_m = 0.0015;
   double depth_sigma_per_m2 = 0.0015;
   /// A return is missing when the surface is seen at more than this angle from its normal
-  /// (degrees), and with probability `grazing_dropout` between 70 % of it and it.
+  /// (degrees); between 70 % of it and it, with a probability rising linearly from 0 to
+  /// `grazing_dropout`.
   double grazing_angle_deg = 80.0;
   double grazing_dropout = 0.5;
   /// At depth discontinuities larger than this (metres), pixels on the far side are dropped

@@ -203,7 +203,9 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
 
   NoiseSource rng(mixSeed(seed, frame_index));
   const double cos_grazing = std::cos(noise_.grazing_angle_deg * M_PI / 180.0);
-  const double cos_grazing_soft = std::cos(0.7 * noise_.grazing_angle_deg * M_PI / 180.0);
+  const double grazing_angle_rad = noise_.grazing_angle_deg * M_PI / 180.0;
+  const double soft_angle_rad = 0.7 * grazing_angle_rad;
+  const double cos_grazing_soft = std::cos(soft_angle_rad);
 
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
@@ -265,8 +267,15 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
 
       double depth = best.hit ? best.depth : 0.0;
       if (noisy && best.hit) {
-        if (cos_view < cos_grazing ||
-            (cos_view < cos_grazing_soft && rng.uniform() < noise_.grazing_dropout)) {
+        // Losses rise with the angle through the soft zone rather than jumping to their
+        // maximum: a flat i.i.d. 50 % loss leaves a surface at the percolation threshold,
+        // shattered into specks no real ToF sensor shows.
+        const bool soft_loss =
+            cos_view < cos_grazing_soft &&
+            rng.uniform() < noise_.grazing_dropout *
+                                (std::acos(std::min(1.0, cos_view)) - soft_angle_rad) /
+                                (grazing_angle_rad - soft_angle_rad);
+        if (cos_view < cos_grazing || soft_loss) {
           depth = 0.0;
         } else {
           depth += (noise_.depth_sigma_base_m + noise_.depth_sigma_per_m2 * depth * depth) *

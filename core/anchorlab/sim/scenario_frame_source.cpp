@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 namespace anchorlab::sim {
@@ -6,6 +8,15 @@ ScenarioFrameSource::ScenarioFrameSource(Scenario scenario, std::optional<std::u
     : player_(std::move(scenario), seed),
       renderer_(kinect2Preset(player_.scenario().camera_preset), player_.scenario().camera,
                 player_.scenario().noise) {}
+
+std::vector<std::string> ScenarioFrameSource::truthIds() const {
+  std::vector<std::string> ids;
+  for (const ScenarioObject& object : player_.scenario().objects) {
+    ids.push_back(object.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 bool ScenarioFrameSource::next(sensing::RgbdFrame& frame) {
   if (next_ >= player_.frameCount()) {

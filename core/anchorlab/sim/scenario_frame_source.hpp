@@ -20,6 +20,7 @@ class ScenarioFrameSource : public sensing::FrameSource {
   std::string kind() const override { return "scenario"; }
   std::string name() const override { return player_.scenario().source; }
   std::size_t frameCount() const override { return player_.frameCount(); }
+  std::vector<std::string> truthIds() const override;
   bool next(sensing::RgbdFrame& frame) override;
   void rewind() override { next_ = 0; }
 

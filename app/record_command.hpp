@@ -1,0 +1,12 @@
+#pragma once
+
+#include <QStringList>
+
+namespace anchorlab::app {
+
+/// `anchorlab record --scenario NAME|FILE [--seed S] [--camera sd|qhd] --out DIR [--frames N |
+/// --duration S] [--force]`: renders a scenario and writes it as a recorded sequence
+/// (cloud::PcdSequenceWriter), which PCL's tools and cloud::PcdSequenceSource read.
+int recordCommand(const QStringList& arguments);
+
+}  // namespace anchorlab::app

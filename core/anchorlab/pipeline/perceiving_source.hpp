@@ -1,0 +1,48 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <anchorlab/perception/perception_pipeline.hpp>
+#include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/sensing/frame_source.hpp>
+
+namespace anchorlab::pipeline {
+
+/// Percepts by perception: every frame of an RGB-D source (the simulator, a recorded sequence,
+/// a bag) goes through the perception pipeline (segmentation, attributes, classification).
+class PerceivingSource : public PerceptSource {
+ public:
+  PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
+                   std::shared_ptr<const perception::PerceptionPipeline> perception);
+
+  std::string kind() const override { return frames_->kind(); }
+  std::string name() const override { return frames_->name(); }
+  std::size_t frameCount() const override { return frames_->frameCount(); }
+  const std::vector<std::string>& truthIds() const override { return truth_ids_; }
+  /// Perceives the next frame. A frame the segmenter rejects (images that disagree) gives an
+  /// empty percept list and a warning, and the stream goes on.
+  bool next(PerceptFrame& frame) override;
+  void rewind() override { frames_->rewind(); }
+
+  /// The frame and what perception made of it at the last next(); null before the first.
+  const sensing::RgbdFrame* lastFrame() const { return last_frame_ ? &*last_frame_ : nullptr; }
+  const perception::PerceptionResult* lastResult() const {
+    return last_result_ ? &*last_result_ : nullptr;
+  }
+  /// Warnings of the last next(): the source's (skipped files) and perception's.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  const sensing::FrameSource& frames() const { return *frames_; }
+
+ private:
+  std::unique_ptr<sensing::FrameSource> frames_;
+  std::shared_ptr<const perception::PerceptionPipeline> perception_;
+  std::vector<std::string> truth_ids_;
+  std::optional<sensing::RgbdFrame> last_frame_;
+  std::optional<perception::PerceptionResult> last_result_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace anchorlab::pipeline
