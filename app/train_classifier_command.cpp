@@ -5,10 +5,12 @@
 #include <ctime>
 #include <exception>
 #include <map>
+#include <numeric>
 
 #include <QCommandLineParser>
 #include <nlohmann/json.hpp>
 
+#include <anchorlab/classification/classifier_choice.hpp>
 #include <anchorlab/classification/classifier_io.hpp>
 #include <anchorlab/classification/classifier_trainer.hpp>
 #include <anchorlab/classification/segment_directory.hpp>
@@ -63,6 +65,30 @@ void printConfusion(const std::vector<std::string>& labels,
   }
 }
 
+// --evaluate: a saved model's figures on every segment.
+int evaluateCommand(const classification::FeatureClassifier& classifier,
+                    const std::vector<LabelledSegment>& segments, const std::string& sources,
+                    const std::string& json_path) {
+  std::vector<std::size_t> all(segments.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  const auto start = Clock::now();
+  const classification::ClassifierMetrics metrics =
+      classification::evaluateClassifier(classifier, segments, all, classifier.labels());
+  const double classify_ms = secondsSince(start) * 1e3 / static_cast<double>(segments.size());
+  std::printf("\n%s\non %zu segments: accuracy %.4f, %.3f ms per classify call\n",
+              classifier.describe().c_str(), segments.size(), metrics.accuracy, classify_ms);
+  printConfusion(classifier.labels(), metrics);
+  if (!json_path.empty()) {
+    const nlohmann::json document = {
+        {"model", classifier.describe()}, {"sources", sources},
+        {"segments", segments.size()},    {"labels", classifier.labels()},
+        {"accuracy", metrics.accuracy},   {"confusion", metrics.confusion},
+        {"classify_ms", classify_ms}};
+    writeFileAtomically(json_path, document.dump(2) + "\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int trainClassifierCommand(const QStringList& arguments) {
@@ -83,6 +109,11 @@ int trainClassifierCommand(const QStringList& arguments) {
                     "Randomised variants of each scenario (colours, poses, light, seeds); "
                     "variant 0 is the scenario itself. Default 1.",
                     "N", "1"});
+  parser.addOption({"first-variant",
+                    "Index of the first variant (default 0): --first-variant 3 --variants 3 "
+                    "takes variants 3, 4, 5, which a model trained with --variants 3 never "
+                    "saw.",
+                    "K", "0"});
   parser.addOption({"segments",
                     "A directory of labelled segments (segments.csv + RGBA PNGs). May be "
                     "given more than once.",
@@ -90,6 +121,10 @@ int trainClassifierCommand(const QStringList& arguments) {
   parser.addOption({"seed", "Seed of the stratified 70/30 split (default 1).", "S", "1"});
   parser.addOption({"trees", "Trees in the random forest (default 60).", "N", "60"});
   parser.addOption({"out", "Save the model (OpenCV FileStorage) and its sidecar.", "MODEL.yml"});
+  parser.addOption({"evaluate",
+                    "Train nothing: the accuracy and confusion of a saved feature classifier "
+                    "('default' for the shipped one) on every segment.",
+                    "MODEL|default"});
   parser.addOption({"json", "Also write the figures as JSON to FILE.", "FILE"});
   parser.addOption(
       {"export-segments", "Also write every segment used as a segment directory.", "DIR"});
@@ -107,7 +142,18 @@ int trainClassifierCommand(const QStringList& arguments) {
       throw InputError(
           "give --scenario and / or --segments (see anchorlab train-classifier --help)");
     }
+    // Loaded first, so a bad model is reported before segments are rendered.
+    std::shared_ptr<const classification::FeatureClassifier> evaluated;
+    if (parser.isSet("evaluate")) {
+      const std::string model = parser.value("evaluate").toStdString();
+      evaluated = model == "default" ? classification::defaultClassifier()
+                                     : classification::loadFeatureClassifier(model).classifier;
+    }
+    if (parser.isSet("evaluate") && parser.isSet("out")) {
+      throw InputError("give --evaluate or --out, not both");
+    }
     const int variants = wholeNumber(parser, "variants", 1);
+    const int first_variant = wholeNumber(parser, "first-variant", 0);
     classification::ForestParams forest;
     forest.tree_count = wholeNumber(parser, "trees", 1);
     bool ok = false;
@@ -142,7 +188,7 @@ int trainClassifierCommand(const QStringList& arguments) {
     }
     const auto render_start = Clock::now();
     for (const sim::Scenario& scenario : scenarios) {
-      for (int v = 0; v < variants; ++v) {
+      for (int v = first_variant; v < first_variant + variants; ++v) {
         const sim::Scenario variant = sim::scenarioVariant(scenario, static_cast<std::uint64_t>(v));
         auto more = classification::simulatedSegments(variant, simulated);
         std::printf("%-32s %6zu segments\n", variant.source.c_str(), more.size());
@@ -154,7 +200,13 @@ int trainClassifierCommand(const QStringList& arguments) {
     if (!scenarios.empty()) {
       std::printf("simulated segments rendered in %.1f s\n", secondsSince(render_start));
       sources += " (" + std::to_string(variants) + " variant" + (variants > 1 ? "s" : "") +
-                 " each, every " + std::to_string(simulated.frame_stride) + "th frame)";
+                 " each" +
+                 (first_variant > 0 ? " from variant " + std::to_string(first_variant) : "") +
+                 ", every " + std::to_string(simulated.frame_stride) + "th frame)";
+    }
+    if (evaluated) {
+      return evaluateCommand(*evaluated, segments, sources,
+                             parser.isSet("json") ? parser.value("json").toStdString() : "");
     }
     const std::vector<std::string> labels = classification::labelsOf(segments);
     if (labels.size() < 2) {
