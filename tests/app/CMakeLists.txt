@@ -25,6 +25,12 @@ add_test(NAME schemas_validate_shipped_scenarios
           ${PROJECT_SOURCE_DIR}/resources/schemas/scenario.schema.json ${ANCHORLAB_SHIPPED_SCENARIOS})
 set_tests_properties(schemas_validate_shipped_scenarios PROPERTIES LABELS "app")
 
+add_test(NAME schemas_validate_shipped_classifier
+  COMMAND ${ANCHORLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py
+          ${PROJECT_SOURCE_DIR}/resources/schemas/classifier-metadata.schema.json
+          ${PROJECT_SOURCE_DIR}/models/classifier/default.yml.meta.json)
+set_tests_properties(schemas_validate_shipped_classifier PROPERTIES LABELS "app")
+
 # The desktop entry and the AppStream metadata must pass their own validators.
 add_test(NAME packaging_metadata
   COMMAND bash -c "desktop-file-validate '${PROJECT_SOURCE_DIR}/packaging/anchorlab.desktop' && appstreamcli validate --no-net '${PROJECT_SOURCE_DIR}/packaging/anchorlab.metainfo.xml'")
