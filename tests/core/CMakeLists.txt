@@ -26,6 +26,7 @@ add_executable(anchorlab_core_tests
   classification/segment_directory_test.cpp
   classification/dnn_classifier_test.cpp
   classification/fallback_classifier_test.cpp
+  classification/classifier_config_test.cpp
 )
 target_link_libraries(anchorlab_core_tests PRIVATE anchorlab_test_support GTest::gtest_main
                       anchorlab_warnings)
