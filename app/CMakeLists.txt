@@ -1,6 +1,8 @@
 add_executable(anchorlab
   main.cpp
   app_options.cpp
+  perception_inputs.cpp
+  eval_perception_command.cpp
   run_command.cpp
   config_command.cpp
   label_command.cpp

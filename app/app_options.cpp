@@ -2,12 +2,16 @@
 
 #include <anchorlab/anchoring/matcher_io.hpp>
 #include <anchorlab/anchoring/rule_matcher.hpp>
+#include <anchorlab/cloud/pcd_sequence_source.hpp>
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/builtin_sequence.hpp>
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/scenario_source.hpp>
 #include <anchorlab/pipeline/sequence_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/scenario_frame_source.hpp>
+
+#include "perception_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -33,6 +37,15 @@ void addCommonOptions(QCommandLineParser& parser) {
                     "resources/schemas/percepts.schema.json); builtin:tabletop is the one "
                     "compiled in.",
                     "FILE"});
+  parser.addOption({"sequence",
+                    "Recorded RGB-D sequence to play instead of a scenario: a directory written "
+                    "by anchorlab record, or of organized XYZRGB(A) .pcd files.",
+                    "DIR"});
+  parser.addOption({"perception",
+                    "How scenario frames become percepts: 'pcl' (PCL's organized segmentation, "
+                    "attributes and classifier; the default) or 'oracle' (the simulator's true "
+                    "masks, for evaluation).",
+                    "pcl|oracle"});
   parser.addOption({"matcher",
                     "The matcher: a model file (OpenCV FileStorage), 'default' (the shipped "
                     "trained model) or 'rule' (the rule-based fallback); default: "
@@ -46,8 +59,19 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
       parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
                              : config::Config::defaults();
   inputs.params = config::readStageParams(config);
-  if (parser.isSet("percepts") && parser.isSet("scenario")) {
-    throw InputError("give --percepts or --scenario, not both");
+  const int inputs_given = (parser.isSet("percepts") ? 1 : 0) + (parser.isSet("scenario") ? 1 : 0) +
+                           (parser.isSet("sequence") ? 1 : 0);
+  if (inputs_given > 1) {
+    throw InputError("give one of --percepts, --scenario and --sequence");
+  }
+  const std::string perception =
+      parser.isSet("perception") ? parser.value("perception").toStdString() : "pcl";
+  if (perception != "pcl" && perception != "oracle") {
+    throw InputError("--perception: expected pcl or oracle, got '" + perception + "'");
+  }
+  if (parser.isSet("perception") && (parser.isSet("percepts") || parser.isSet("sequence")) &&
+      perception == "oracle") {
+    throw InputError("--perception oracle needs a scenario: only the simulator knows the truth");
   }
   std::optional<std::uint64_t> seed;
   if (parser.isSet("seed")) {
@@ -66,12 +90,25 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     inputs.source = std::make_unique<pipeline::SequenceSource>(
         path == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
                                                : pipeline::readPerceptSequenceFile(path));
+  } else if (parser.isSet("sequence")) {
+    if (seed) {
+      throw InputError("--seed applies to scenarios only");
+    }
+    inputs.source = perceivingSource(
+        std::make_unique<cloud::PcdSequenceSource>(parser.value("sequence").toStdString()),
+        makePerception(inputs.params));
   } else {
     // The simulator is the default input: the shell game, the paper's showcase.
     const std::string scenario =
         parser.isSet("scenario") ? parser.value("scenario").toStdString() : kDefaultScenario;
-    inputs.source = std::make_unique<pipeline::ScenarioSource>(sim::resolveScenario(scenario), seed,
-                                                               inputs.params.oracle);
+    if (perception == "oracle") {
+      inputs.source = std::make_unique<pipeline::ScenarioSource>(sim::resolveScenario(scenario),
+                                                                 seed, inputs.params.oracle);
+    } else {
+      inputs.source = perceivingSource(
+          std::make_unique<sim::ScenarioFrameSource>(sim::resolveScenario(scenario), seed),
+          makePerception(inputs.params));
+    }
   }
   inputs.matcher =
       pipeline::chooseMatcher(parser.isSet("matcher") ? parser.value("matcher").toStdString()

@@ -22,12 +22,13 @@ struct CommonInputs {
   std::shared_ptr<const anchoring::Matcher> matcher;
 };
 
-/// Adds --config, --scenario, --seed, --percepts and --matcher to `parser`.
+/// Adds --config, --scenario, --seed, --percepts, --sequence, --perception and --matcher to
+/// `parser`.
 void addCommonOptions(QCommandLineParser& parser);
 
-/// Loads the configuration, the input (a --percepts file, else a --scenario rendered by the
-/// simulator, by default the shell game) and the matcher (the --matcher model, else the
-/// rule-based fallback).
+/// Loads the configuration, the input (a --percepts file, a --sequence directory, else a
+/// --scenario rendered by the simulator, by default the shell game, perceived by PCL or the
+/// oracle) and the matcher (the --matcher model, else matching.model of the configuration).
 /// Throws InputError naming the file and what is wrong.
 CommonInputs loadCommonInputs(const QCommandLineParser& parser);
 

@@ -5,6 +5,7 @@
 #include <QStringList>
 
 #include "config_command.hpp"
+#include "eval_perception_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
 #include "record_command.hpp"
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
       {"label", anchorlab::app::labelCommand},
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
-      {"record", anchorlab::app::recordCommand}};
+      {"record", anchorlab::app::recordCommand},
+      {"eval-perception", anchorlab::app::evalPerceptionCommand}};
   for (const auto& [name, command] : kVerbs) {
     if (verb == name) {
       // Headless verbs need no display: a QCoreApplication is enough for argument parsing.

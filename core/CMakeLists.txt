@@ -149,5 +149,6 @@ add_library(anchorlab_cloud STATIC
   anchorlab/cloud/pcd_sequence_writer.cpp
   anchorlab/cloud/pcd_sequence_source.cpp
   anchorlab/cloud/segment_support.cpp
-  anchorlab/cloud/organized_segmenter.cpp)
+  anchorlab/cloud/organized_segmenter.cpp
+  anchorlab/cloud/naive_segmenter.cpp)
 target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVATE anchorlab_warnings)

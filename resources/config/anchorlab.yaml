@@ -37,8 +37,9 @@ perception:
     normal_max_depth_change_factor: 0.02
     # ...over a window of this many pixels.
     normal_smoothing_size: 10.0
-    # Planes (table, floor, walls): at least this many inliers...
-    plane_min_inliers: 3000
+    # Planes (table, floor, walls): at least this many inliers (the original 3000 took an
+    # object's flat face for a plane in real data)...
+    plane_min_inliers: 10000
     # ...neighbouring normals within this angle (degrees)...
     plane_angular_threshold_deg: 2.0
     # ...and plane offsets within this distance (metres).
@@ -47,10 +48,13 @@ perception:
     plane_refine_factor: 0.89
     # Regions more curved than this are not planes.
     plane_max_curvature: 0.01
+    # Normals and planes on every n-th pixel of every n-th row (1: full resolution);
+    # objects are always clustered at full resolution.
+    plane_decimation: 2
     # Objects: clusters of at least this many points...
     cluster_min_points: 150
     # ...whose neighbouring points are closer than this (metres)...
-    cluster_tolerance_m: 0.01
+    cluster_tolerance_m: 0.015
     # ...and of which less than this fraction lies within the distance threshold of a plane.
     cluster_max_plane_fraction: 0.8
     scale_counts: true

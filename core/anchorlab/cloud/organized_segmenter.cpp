@@ -1,10 +1,9 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include <pcl/features/integral_image_normal.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
 #include <pcl/segmentation/organized_connected_component_segmentation.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
@@ -22,29 +21,26 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-}  // namespace
+double planeDistance(const pcl::ModelCoefficients& plane, const pcl::PointXYZ& p) {
+  const std::vector<float>& c = plane.values;
+  return std::fabs(c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3]);
+}
 
-bool OrganizedSegmenter::liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                     const std::vector<int>& indices,
-                                     const std::vector<pcl::ModelCoefficients>& planes) const {
-  if (planes.empty() || indices.empty()) {
-    return false;
-  }
-  std::size_t near = 0;
-  for (const int index : indices) {
-    const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(index)];
-    for (const pcl::ModelCoefficients& plane : planes) {
-      const std::vector<float>& c = plane.values;
-      if (std::fabs(c[0] * p.x + c[1] * p.y + c[2] * p.z + c[3]) <
-          params_.plane_distance_threshold_m) {
-        ++near;
-        break;
-      }
+// Every `step`-th pixel of every `step`-th row: the organized cloud the plane stage sees.
+Cloud::Ptr decimate(const Cloud& cloud, int step) {
+  const auto width = static_cast<std::uint32_t>((cloud.width + step - 1) / step);
+  const auto height = static_cast<std::uint32_t>((cloud.height + step - 1) / step);
+  auto coarse = pcl::make_shared<Cloud>(width, height);
+  for (std::uint32_t v = 0; v < height; ++v) {
+    for (std::uint32_t u = 0; u < width; ++u) {
+      coarse->at(u, v) = cloud.at(u * step, v * step);
     }
   }
-  return static_cast<double>(near) >=
-         params_.cluster_max_plane_fraction * static_cast<double>(indices.size());
+  coarse->is_dense = false;
+  return coarse;
 }
+
+}  // namespace
 
 OrganizedSegmenter::OrganizedSegmenter() : OrganizedSegmenter(Params{}) {}
 OrganizedSegmenter::OrganizedSegmenter(Params params) : params_(std::move(params)) {}
@@ -57,7 +53,6 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
   Clock::time_point start = Clock::now();
   // Everything below works on the workspace's window of the image; indices are the window's.
   const cv::Rect window = workspaceWindow(params_.workspace, frame);
-  const int width = window.width;
   auto cloud = pcl::make_shared<Cloud>(static_cast<std::uint32_t>(window.width),
                                        static_cast<std::uint32_t>(window.height));
   std::size_t valid = 0;
@@ -79,53 +74,120 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
     return result;
   }
 
+  const int step = std::max(1, params_.plane_decimation);
+  const Cloud::Ptr coarse = step > 1 ? decimate(*cloud, step) : cloud;
   start = Clock::now();
   auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setNormalEstimationMethod(estimation.AVERAGE_3D_GRADIENT);
   estimation.setMaxDepthChangeFactor(params_.normal_max_depth_change_factor);
   estimation.setNormalSmoothingSize(params_.normal_smoothing_size);
-  estimation.setInputCloud(cloud);
+  estimation.setInputCloud(coarse);
   estimation.compute(*normals);
   result.stage_ms.emplace_back("normals", msSince(start));
 
   start = Clock::now();
-  pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> planes;
-  planes.setMinInliers(static_cast<unsigned>(std::max(1.0, params_.plane_min_inliers * scale)));
-  planes.setAngularThreshold(params_.plane_angular_threshold_deg * M_PI / 180.0);
-  planes.setDistanceThreshold(params_.plane_distance_threshold_m);
-  planes.setMaximumCurvature(params_.plane_max_curvature);
-  planes.setInputNormals(normals);
-  planes.setInputCloud(cloud);
+  std::vector<pcl::ModelCoefficients> planes;
+  const std::vector<int> coarse_plane =
+      findPlanes(coarse, normals, scale / (step * step), planes);
+  std::vector<bool> coarse_on_plane(coarse_plane.size());
+  std::transform(coarse_plane.begin(), coarse_plane.end(), coarse_on_plane.begin(),
+                 [](int plane) { return plane >= 0; });
+  const std::vector<bool> on_plane =
+      planeMembership(*cloud, coarse_on_plane, coarse->width, planes, result.plane_inliers);
+  result.stage_ms.emplace_back("planes", msSince(start));
+
+  start = Clock::now();
+  const auto min_points =
+      static_cast<std::size_t>(std::max(1.0, std::round(params_.cluster_min_points * scale)));
+  result.segments = clusterCandidates(frame, window, *cloud, on_plane, planes, min_points);
+  result.stage_ms.emplace_back("clusters", msSince(start));
+  if (result.plane_inliers.empty()) {
+    result.warning = "no plane found: objects are clustered without a supporting surface";
+  } else if (result.segments.empty() && valid > 0 &&
+             std::all_of(on_plane.begin(), on_plane.end(), [](bool b) { return b; })) {
+    result.warning = "every valid point is on a plane";
+  }
+  return result;
+}
+
+std::vector<int> OrganizedSegmenter::findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                                                const pcl::PointCloud<pcl::Normal>::Ptr& normals,
+                                                double count_scale,
+                                                std::vector<pcl::ModelCoefficients>& planes) const {
+  pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> segmentation;
+  segmentation.setMinInliers(
+      static_cast<unsigned>(std::max(1.0, params_.plane_min_inliers * count_scale)));
+  segmentation.setAngularThreshold(params_.plane_angular_threshold_deg * M_PI / 180.0);
+  segmentation.setDistanceThreshold(params_.plane_distance_threshold_m);
+  segmentation.setMaximumCurvature(params_.plane_max_curvature);
+  segmentation.setInputNormals(normals);
+  segmentation.setInputCloud(cloud);
   auto refinement =
       pcl::make_shared<pcl::PlaneRefinementComparator<pcl::PointXYZ, pcl::Normal, pcl::Label>>();
   refinement->setDistanceThreshold(
       static_cast<float>(params_.plane_distance_threshold_m * params_.plane_refine_factor), false);
-  planes.setRefinementComparator(refinement);
+  segmentation.setRefinementComparator(refinement);
   std::vector<pcl::PlanarRegion<pcl::PointXYZ>,
               Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZ>>>
       regions;
-  std::vector<pcl::ModelCoefficients> coefficients;
   std::vector<pcl::PointIndices> inliers;
-  auto plane_labels = pcl::make_shared<pcl::PointCloud<pcl::Label>>();
+  auto labels = pcl::make_shared<pcl::PointCloud<pcl::Label>>();
   std::vector<pcl::PointIndices> label_indices;
   std::vector<pcl::PointIndices> boundaries;
-  planes.segmentAndRefine(regions, coefficients, inliers, plane_labels, label_indices, boundaries);
-  std::vector<bool> on_plane(cloud->size(), false);
-  for (const pcl::PointIndices& plane : inliers) {
-    result.plane_inliers.push_back(static_cast<int>(plane.indices.size()));
-    for (const int index : plane.indices) {
-      on_plane[static_cast<std::size_t>(index)] = true;
+  segmentation.segmentAndRefine(regions, planes, inliers, labels, label_indices, boundaries);
+
+  std::vector<int> plane_of(cloud->size(), -1);
+  for (std::size_t k = 0; k < inliers.size(); ++k) {
+    for (const int index : inliers[k].indices) {
+      plane_of[static_cast<std::size_t>(index)] = static_cast<int>(k);
     }
   }
-  std::sort(result.plane_inliers.rbegin(), result.plane_inliers.rend());
-  result.stage_ms.emplace_back("planes", msSince(start));
+  return plane_of;
+}
 
-  start = Clock::now();
+std::vector<bool> OrganizedSegmenter::planeMembership(
+    const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& coarse_on_plane,
+    std::uint32_t coarse_width, const std::vector<pcl::ModelCoefficients>& planes,
+    std::vector<int>& inlier_counts) const {
+  // A full-resolution point is on a plane when its coarse pixel is and it lies within the
+  // plane distance of a plane model, or, anywhere, when it lies within the refinement distance
+  // of one. PCL's refinement grows a plane only from its own region, which left table points
+  // cut off behind an object's border (smoothing seams, flying pixels) to join the object.
+  const int step = std::max(1, params_.plane_decimation);
+  const double refine = params_.plane_distance_threshold_m * params_.plane_refine_factor;
+  std::vector<bool> on_plane(cloud.size(), false);
+  std::vector<int> counts(planes.size(), 0);
+  for (std::uint32_t v = 0; v < cloud.height; ++v) {
+    for (std::uint32_t u = 0; u < cloud.width; ++u) {
+      const pcl::PointXYZ& p = cloud.at(u, v);
+      if (!std::isfinite(p.z)) {
+        continue;
+      }
+      const bool coarse = coarse_on_plane[(v / step) * coarse_width + u / step];
+      const double limit = coarse ? params_.plane_distance_threshold_m : refine;
+      for (std::size_t k = 0; k < planes.size(); ++k) {
+        if (planeDistance(planes[k], p) < limit) {
+          on_plane[v * cloud.width + u] = true;
+          ++counts[k];  // the first plane that holds it
+          break;
+        }
+      }
+    }
+  }
+  inlier_counts = counts;
+  std::sort(inlier_counts.rbegin(), inlier_counts.rend());
+  return on_plane;
+}
+
+std::vector<perception::Segment> OrganizedSegmenter::clusterCandidates(
+    const sensing::RgbdFrame& frame, const cv::Rect& window,
+    const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& on_plane,
+    const std::vector<pcl::ModelCoefficients>& planes, std::size_t min_points) const {
   // The candidates (valid, on no plane, inside the workspace) in an organized cloud of their
   // own, everything else NaN: PCL's connected components visit only finite points, so the
   // plane and background pixels cost nothing and cannot join a cluster.
-  auto candidates = pcl::make_shared<Cloud>(*cloud);
+  auto candidates = pcl::make_shared<Cloud>(cloud);
   std::size_t candidate_count = 0;
   for (std::size_t i = 0; i < candidates->size(); ++i) {
     pcl::PointXYZ& p = (*candidates)[i];
@@ -136,6 +198,9 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
       p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
     }
   }
+  if (candidate_count == 0) {
+    return {};
+  }
   auto comparator = pcl::make_shared<pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>>();
   comparator->setInputCloud(candidates);
   comparator->setDistanceThreshold(static_cast<float>(params_.cluster_tolerance_m), false);
@@ -143,28 +208,40 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
   components.setInputCloud(candidates);
   pcl::PointCloud<pcl::Label> component_labels;
   std::vector<pcl::PointIndices> clusters;
-  if (candidate_count > 0) {
-    components.segment(component_labels, clusters);
-  }
+  components.segment(component_labels, clusters);
+
+  const auto width = static_cast<int>(cloud.width);
   std::vector<std::vector<int>> lists;
   for (pcl::PointIndices& cluster : clusters) {
-    if (!cluster.indices.empty() && !liesInPlane(*cloud, cluster.indices, coefficients)) {
-      for (int& index : cluster.indices) {  // window → frame pixel index
-        index = (window.y + index / width) * frame.points.cols + window.x + index % width;
+    if (cluster.indices.size() < min_points || liesInPlane(cloud, cluster.indices, planes)) {
+      continue;
+    }
+    for (int& index : cluster.indices) {  // window → frame pixel index
+      index = (window.y + index / width) * frame.points.cols + window.x + index % width;
+    }
+    lists.push_back(std::move(cluster.indices));
+  }
+  return segmentsFromPixelLists(lists, frame.points.cols, frame.points.rows, min_points);
+}
+
+bool OrganizedSegmenter::liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                     const std::vector<int>& indices,
+                                     const std::vector<pcl::ModelCoefficients>& planes) const {
+  if (planes.empty() || indices.empty()) {
+    return false;
+  }
+  std::size_t near = 0;
+  for (const int index : indices) {
+    const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(index)];
+    for (const pcl::ModelCoefficients& plane : planes) {
+      if (planeDistance(plane, p) < params_.plane_distance_threshold_m) {
+        ++near;
+        break;
       }
-      lists.push_back(std::move(cluster.indices));
     }
   }
-  const auto min_points =
-      static_cast<std::size_t>(std::max(1.0, std::round(params_.cluster_min_points * scale)));
-  result.segments = segmentsFromPixelLists(lists, frame.points.cols, frame.points.rows, min_points);
-  result.stage_ms.emplace_back("clusters", msSince(start));
-  if (result.plane_inliers.empty()) {
-    result.warning = "no plane found: objects are clustered without a supporting surface";
-  } else if (candidate_count == 0) {
-    result.warning = "every valid point is on a plane or outside the workspace";
-  }
-  return result;
+  return static_cast<double>(near) >=
+         params_.cluster_max_plane_fraction * static_cast<double>(indices.size());
 }
 
 }  // namespace anchorlab::cloud

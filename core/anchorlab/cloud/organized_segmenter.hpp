@@ -1,5 +1,6 @@
 #pragma once
 
+#include <opencv2/core/types.hpp>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -14,6 +15,8 @@ namespace anchorlab::cloud {
 /// algorithms working on the image grid: integral-image normals (average 3-D gradient),
 /// organized multi-plane segmentation with refinement, then organized connected components with
 /// a Euclidean comparator over the valid points that are on no plane and inside the workspace.
+/// Normals and planes may run on every `plane_decimation`-th pixel (planes are large; objects
+/// are clustered at full resolution). Stateless: one instance may segment on several threads.
 class OrganizedSegmenter : public perception::Segmenter {
  public:
   using Params = perception::SegmentationParams;
@@ -26,6 +29,21 @@ class OrganizedSegmenter : public perception::Segmenter {
   const Params& params() const { return params_; }
 
  private:
+  // Plane index per pixel of `cloud` (-1 on none); fills the plane models.
+  std::vector<int> findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                              const pcl::PointCloud<pcl::Normal>::Ptr& normals, double count_scale,
+                              std::vector<pcl::ModelCoefficients>& planes) const;
+  // Per full-resolution point: on a plane? Fills each plane's full-resolution inlier count,
+  // largest first.
+  std::vector<bool> planeMembership(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                    const std::vector<bool>& coarse_on_plane,
+                                    std::uint32_t coarse_width,
+                                    const std::vector<pcl::ModelCoefficients>& planes,
+                                    std::vector<int>& inlier_counts) const;
+  std::vector<perception::Segment> clusterCandidates(
+      const sensing::RgbdFrame& frame, const cv::Rect& window,
+      const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& on_plane,
+      const std::vector<pcl::ModelCoefficients>& planes, std::size_t min_points) const;
   bool liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
                    const std::vector<pcl::ModelCoefficients>& planes) const;
 

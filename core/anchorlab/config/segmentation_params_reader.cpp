@@ -21,6 +21,7 @@ void readSegmentationParams(const Config& config, perception::SegmentationParams
   reader.read("plane_distance_threshold_m", params.plane_distance_threshold_m);
   reader.read("plane_refine_factor", params.plane_refine_factor);
   reader.read("plane_max_curvature", params.plane_max_curvature);
+  reader.read("plane_decimation", params.plane_decimation);
   reader.read("cluster_min_points", params.cluster_min_points);
   reader.read("cluster_tolerance_m", params.cluster_tolerance_m);
   reader.read("cluster_max_plane_fraction", params.cluster_max_plane_fraction);
@@ -40,6 +41,7 @@ void readSegmentationParams(const Config& config, perception::SegmentationParams
   requirePositive(config, "plane_distance_threshold_m", params.plane_distance_threshold_m);
   requirePositive(config, "plane_refine_factor", params.plane_refine_factor);
   requirePositive(config, "plane_max_curvature", params.plane_max_curvature);
+  requirePositive(config, "plane_decimation", params.plane_decimation);
   requirePositive(config, "cluster_min_points", params.cluster_min_points);
   requirePositive(config, "cluster_tolerance_m", params.cluster_tolerance_m);
   if (params.cluster_max_plane_fraction <= 0.0 || params.cluster_max_plane_fraction > 1.0) {

@@ -25,8 +25,10 @@ struct SegmentationParams {
   float normal_max_depth_change_factor = 0.02f;
   /// Integral-image normals: smoothing window, pixels.
   float normal_smoothing_size = 10.0f;
-  /// A plane needs at least this many inliers (qHD).
-  int plane_min_inliers = 3000;
+  /// A plane needs at least this many inliers (qHD). The original system's 3000 also took the
+  /// front of a milk carton (about 6000 px in VGA) in the real Kinect frame for a plane and cut
+  /// it out of its object; supports (tables, floors, walls) are far larger.
+  int plane_min_inliers = 10000;
   /// Neighbouring normals within this angle belong to one plane, degrees.
   double plane_angular_threshold_deg = 2.0;
   /// Neighbouring points within this distance of one plane equation belong to it, metres.
@@ -36,10 +38,14 @@ struct SegmentationParams {
   double plane_refine_factor = 0.89;
   /// A region more curved than this is not a plane (PCL's curvature of the fitted patch).
   double plane_max_curvature = 0.01;
+  /// Normals and planes run on every n-th pixel of every n-th row (1: full resolution); a
+  /// full-resolution point then joins a plane found near it when it lies within the
+  /// refinement distance of that plane. Clusters always use every pixel.
+  int plane_decimation = 2;
   /// A cluster needs at least this many points (qHD).
   int cluster_min_points = 150;
   /// Neighbouring points closer than this are in one cluster, metres.
-  double cluster_tolerance_m = 0.01;
+  double cluster_tolerance_m = 0.015;
   /// A cluster with at least this fraction of its points within the distance threshold of a
   /// plane is a piece of that plane the normals missed (noisy far table, shadow borders),
   /// not an object.

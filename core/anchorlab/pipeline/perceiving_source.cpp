@@ -4,31 +4,37 @@
 namespace anchorlab::pipeline {
 
 PerceivingSource::PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
-                                   std::shared_ptr<const perception::PerceptionPipeline> perception)
+                                   std::shared_ptr<const perception::PerceptionPipeline> perception,
+                                   WarningSink sink)
     : frames_(std::move(frames)),
       perception_(std::move(perception)),
-      truth_ids_(frames_->truthIds()) {}
+      truth_ids_(frames_->truthIds()),
+      sink_(std::move(sink)) {}
 
 bool PerceivingSource::next(PerceptFrame& frame) {
   sensing::RgbdFrame rgbd;
   const bool more = frames_->next(rgbd);
   warnings_ = frames_->warnings();
-  if (!more) {
-    return false;
+  if (more) {
+    perception::PerceptionResult result;
+    try {
+      result = perception_->perceive(rgbd);
+    } catch (const InputError& e) {
+      result.warnings.push_back(frames_->name() + ": frame at " + std::to_string(rgbd.time_s) +
+                                " s: " + e.what());
+    }
+    warnings_.insert(warnings_.end(), result.warnings.begin(), result.warnings.end());
+    frame.time_s = rgbd.time_s;
+    frame.percepts = result.percepts;
+    last_frame_ = std::move(rgbd);
+    last_result_ = std::move(result);
   }
-  perception::PerceptionResult result;
-  try {
-    result = perception_->perceive(rgbd);
-  } catch (const InputError& e) {
-    result.warnings.push_back(frames_->name() + ": frame at " + std::to_string(rgbd.time_s) +
-                              " s: " + e.what());
+  if (sink_) {
+    for (const std::string& warning : warnings_) {
+      sink_(warning);
+    }
   }
-  warnings_.insert(warnings_.end(), result.warnings.begin(), result.warnings.end());
-  frame.time_s = rgbd.time_s;
-  frame.percepts = result.percepts;
-  last_frame_ = std::move(rgbd);
-  last_result_ = std::move(result);
-  return true;
+  return more;
 }
 
 }  // namespace anchorlab::pipeline

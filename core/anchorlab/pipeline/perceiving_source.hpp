@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,10 +16,15 @@ namespace anchorlab::pipeline {
 /// a bag) goes through the perception pipeline (segmentation, attributes, classification).
 class PerceivingSource : public PerceptSource {
  public:
+  /// Receives each warning (a skipped file, a frame perception rejected) as it happens.
+  using WarningSink = std::function<void(const std::string&)>;
+
   PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
-                   std::shared_ptr<const perception::PerceptionPipeline> perception);
+                   std::shared_ptr<const perception::PerceptionPipeline> perception,
+                   WarningSink sink = {});
 
   std::string kind() const override { return frames_->kind(); }
+  std::string perception() const override { return perception_->segmenter().name(); }
   std::string name() const override { return frames_->name(); }
   std::size_t frameCount() const override { return frames_->frameCount(); }
   const std::vector<std::string>& truthIds() const override { return truth_ids_; }
@@ -43,6 +49,7 @@ class PerceivingSource : public PerceptSource {
   std::optional<sensing::RgbdFrame> last_frame_;
   std::optional<perception::PerceptionResult> last_result_;
   std::vector<std::string> warnings_;
+  WarningSink sink_;
 };
 
 }  // namespace anchorlab::pipeline

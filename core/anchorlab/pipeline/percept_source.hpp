@@ -9,14 +9,17 @@
 namespace anchorlab::pipeline {
 
 /// Where percept frames come from: a recorded percept file, or the simulator with its oracle
-/// segmentation (later: perception over RGB-D frames). Consumed one frame at a time, from the
+/// segmentation, or perception over RGB-D frames. Consumed one frame at a time, from the
 /// thread that owns it.
 class PerceptSource {
  public:
   virtual ~PerceptSource() = default;
 
-  /// "percepts" or "scenario": the report's input kind.
+  /// "percepts", "scenario" or "sequence": the report's input kind.
   virtual std::string kind() const = 0;
+  /// How the percepts were made: "recorded" (read from a file), "oracle" (the simulator's
+  /// truth) or the segmenter's name (e.g. "organized").
+  virtual std::string perception() const = 0;
   /// Path or name of the input, for messages and the report.
   virtual std::string name() const = 0;
   /// Frames in the whole input (0 when unknown).

@@ -63,6 +63,7 @@ json eventJson(const anchoring::AnchoringEvent& event) {
 
 RunReportBuilder::RunReportBuilder(const PerceptSource& source)
     : input_kind_(source.kind()),
+      input_perception_(source.perception()),
       input_name_(source.name()),
       input_frames_(source.frameCount()),
       truth_ids_(source.truthIds()) {
@@ -154,6 +155,7 @@ json RunReportBuilder::report() const {
           {"anchorlab_version", versionString()},
           {"input",
            {{"kind", input_kind_},
+            {"perception", input_perception_},
             {"source", input_name_},
             {"frames", input_frames_},
             {"truth_ids", truth_ids_}}},

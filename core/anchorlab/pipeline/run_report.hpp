@@ -48,6 +48,7 @@ class RunReportBuilder {
 
  private:
   std::string input_kind_;
+  std::string input_perception_;
   std::string input_name_;
   std::size_t input_frames_ = 0;
   std::vector<std::string> truth_ids_;

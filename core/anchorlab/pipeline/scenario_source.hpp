@@ -21,6 +21,7 @@ class ScenarioSource : public PerceptSource {
                  sim::OracleSegmenter::Params oracle);
 
   std::string kind() const override { return "scenario"; }
+  std::string perception() const override { return "oracle"; }
   std::string name() const override { return player_.scenario().source; }
   std::size_t frameCount() const override { return player_.frameCount(); }
   const std::vector<std::string>& truthIds() const override { return truth_ids_; }

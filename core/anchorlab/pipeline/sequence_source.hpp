@@ -10,6 +10,7 @@ class SequenceSource : public PerceptSource {
   explicit SequenceSource(PerceptSequence sequence) : sequence_(std::move(sequence)) {}
 
   std::string kind() const override { return "percepts"; }
+  std::string perception() const override { return "recorded"; }
   std::string name() const override { return sequence_.source; }
   std::size_t frameCount() const override { return sequence_.frames.size(); }
   const std::vector<std::string>& truthIds() const override { return sequence_.truth_ids; }
