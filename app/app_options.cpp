@@ -2,6 +2,7 @@
 
 #include <anchorlab/anchoring/matcher_io.hpp>
 #include <anchorlab/anchoring/rule_matcher.hpp>
+#include <anchorlab/classification/classifier_choice.hpp>
 #include <anchorlab/cloud/pcd_sequence_source.hpp>
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/builtin_sequence.hpp>
@@ -46,6 +47,12 @@ void addCommonOptions(QCommandLineParser& parser) {
                     "attributes and classifier; the default) or 'oracle' (the simulator's true "
                     "masks, for evaluation).",
                     "pcl|oracle"});
+  parser.addOption({"classifier",
+                    "The classifier of PCL perception: 'default' (the shipped feature "
+                    "classifier), 'none', feature:PATH or dnn:MODEL[,LABELS] (ONNX, Caffe, "
+                    "TensorFlow or Darknet through OpenCV dnn); default: "
+                    "perception.classifier.model of the configuration.",
+                    "CHOICE"});
   parser.addOption({"matcher",
                     "The matcher: a model file (OpenCV FileStorage), 'default' (the shipped "
                     "trained model) or 'rule' (the rule-based fallback); default: "
@@ -59,6 +66,10 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
       parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
                              : config::Config::defaults();
   inputs.params = config::readStageParams(config);
+  if (parser.isSet("classifier")) {
+    inputs.params.classifier.model = parser.value("classifier").toStdString();
+    classification::checkClassifierModel(inputs.params.classifier.model, "--classifier");
+  }
   const int inputs_given = (parser.isSet("percepts") ? 1 : 0) + (parser.isSet("scenario") ? 1 : 0) +
                            (parser.isSet("sequence") ? 1 : 0);
   if (inputs_given > 1) {

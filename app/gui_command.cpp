@@ -31,7 +31,9 @@ void configureParser(QCommandLineParser& parser) {
       "  train-classifier  train and evaluate the feature classifier on labelled segments "
       "(anchorlab train-classifier --help)\n"
       "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "
-      "--help)");
+      "--help)\n"
+      "  eval-perception  score the segmentation against the simulator's truth (anchorlab "
+      "eval-perception --help)");
   parser.addHelpOption();
   parser.addVersionOption();
   addCommonOptions(parser);

@@ -153,7 +153,11 @@ expect_error "unknown scenario" "no-such-game" --scenario no-such-game
 printf '{"name": "x", "duration": 1, "fps": 0, "objects": [], "timeline": []}' >"$work/fps.json"
 expect_error "bad scenario field" "$work/fps.json: /fps:" --scenario "$work/fps.json"
 expect_error "bad seed" "--seed: expected a whole number" --scenario shell-game --seed minus-one
-expect_error "two inputs" "give --percepts or --scenario, not both" --scenario shell-game --percepts "$work/bad.jsonl"
+expect_error "two inputs" "give one of --percepts, --scenario and --sequence" --scenario shell-game --percepts "$work/bad.jsonl"
+expect_error "bad --perception" "--perception: expected pcl or oracle, got 'magic'" --scenario simple-occlusion --perception magic
+expect_error "oracle without truth" "--perception oracle needs a scenario" --percepts builtin:tabletop --perception oracle
+expect_error "bad --classifier" "--classifier" --scenario simple-occlusion --classifier "magic:thing"
+expect_error "missing sequence" "$work/no-such-dir" --sequence "$work/no-such-dir"
 printf 'matching:\n  rule:\n    thresold: 0.5\n' >"$work/typo.yaml"
 expect_error "unknown config key" "unknown key 'matching.rule.thresold'" --percepts builtin:tabletop --config "$work/typo.yaml"
 printf 'anchoring:\n  history_length: [3]\n' >"$work/type.yaml"
@@ -254,6 +258,60 @@ expect_record_error "--frames and --duration" 1 "give --frames or --duration, no
 expect_record_error "bad --camera" 1 "--camera: expected sd or qhd, got 'hd'" --scenario simple-occlusion --camera hd --out "$work/r1"
 expect_record_error "unknown scenario" 1 "no-such-game" --scenario no-such-game --out "$work/r1"
 check "record errors write nothing" [ ! -e "$work/r1" ]
+
+# Perception: PCL's organized segmentation is the default; the oracle stays for evaluation.
+check "scenario report: perception organized" "$python" -c "
+import json,sys; r=json.load(open('$work/occlusion.json'))
+sys.exit(0 if r['input']['perception']=='organized' else 1)"
+"$anchorlab" run --scenario simple-occlusion --perception oracle --report "$work/oracle.json" >/dev/null 2>&1
+check "oracle run: perception oracle" "$python" -c "
+import json,sys; r=json.load(open('$work/oracle.json'))
+sys.exit(0 if r['input']['perception']=='oracle' and r['summary']['truth_objects']==3 else 1)"
+check "oracle report matches its schema" validate run-report.schema.json "$work/oracle.json"
+# A recorded sequence plays through perception; a corrupt frame is skipped with a warning.
+"$anchorlab" record --scenario simple-occlusion --camera sd --frames 3 --out "$work/seqp" >/dev/null 2>&1
+head -c 2000 "$work/seqp/frame_000001.pcd" >"$work/cut.pcd" && mv "$work/cut.pcd" "$work/seqp/frame_000001.pcd"
+"$anchorlab" run --sequence "$work/seqp" --report "$work/seq.json" >"$work/seq.out" 2>"$work/seq.err"
+check "sequence run exits 0" [ $? -eq 0 ]
+check "sequence run: the cut frame is named" contains "$work/seq.err" "frame_000001.pcd"
+check "sequence run: one warning line" one_line "$work/seq.err"
+check "sequence report matches its schema" validate run-report.schema.json "$work/seq.json"
+check "sequence report: 2 frames, kind sequence, 3 objects seen" "$python" -c "
+import json,sys; r=json.load(open('$work/seq.json'))
+ok = r['input']['kind']=='sequence' and len(r['frames'])==2 and r['summary']['anchors']>=3
+sys.exit(0 if ok else 1)"
+# A directory of plain organized PCDs, as PCL's own test data: the real Kinect frame.
+if [ -e "$source_dir/../shared/data/pcl/milk_cartoon_all_small_clorox.pcd" ]; then
+  mkdir -p "$work/real" && cp "$source_dir/../shared/data/pcl/milk_cartoon_all_small_clorox.pcd" "$work/real/"
+  "$anchorlab" run --sequence "$work/real" --report "$work/real.json" >"$work/real.out" 2>&1
+  check "real Kinect frame plays" [ $? -eq 0 ]
+  check "real Kinect frame: the three standing objects become anchors" "$python" -c "
+import json,sys; r=json.load(open('$work/real.json'))
+sys.exit(0 if r['summary']['anchors']>=3 else 1)"
+fi
+# A classifier model that does not load: one warning, the shipped classifier stands in.
+printf 'not a network' >"$work/broken.onnx"
+printf 'cup\nball\n' >"$work/broken.labels"
+"$anchorlab" run --scenario simple-occlusion --classifier "dnn:$work/broken.onnx,$work/broken.labels" --report "$work/dnn.json" >"$work/dnn.out" 2>"$work/dnn.err"
+check "broken DNN model: the run goes on" [ $? -eq 0 ]
+check "broken DNN model: the warning names the file" contains "$work/dnn.err" "$work/broken.onnx"
+check "broken DNN model: the shipped classifier answers" "$python" -c "
+import json,sys; r=json.load(open('$work/dnn.json'))
+sys.exit(0 if any(e['anchor'].startswith('cup-') for e in r['events']) else 1)"
+# eval-perception: quality against the truth, both pipelines, JSON figures.
+"$anchorlab" eval-perception --scenario simple-occlusion --every 40 --json "$work/eval.json" >"$work/eval.out" 2>&1
+check "eval-perception exits 0" [ $? -eq 0 ]
+check "eval-perception prints the table" contains "$work/eval.out" "simple-occlusion"
+check "eval-perception: every visible object found" "$python" -c "
+import json,sys; t=json.load(open('$work/eval.json'))['total']
+sys.exit(0 if t['expected']>0 and t['found_fraction']>=0.95 and t['merged']==0 else 1)"
+"$anchorlab" eval-perception --scenario simple-occlusion --every 80 --segmenter naive >"$work/evaln.out" 2>&1
+check "eval-perception --segmenter naive" contains "$work/evaln.out" "voxel-ransac-kdtree"
+"$anchorlab" eval-perception --segmenter magic >"$work/out" 2>"$work/err"
+check "eval-perception bad segmenter: exit 1" [ $? -eq 1 ]
+check "eval-perception bad segmenter: message" contains "$work/err" "--segmenter: expected organized or naive"
+"$anchorlab" eval-perception --every 0 >"$work/out" 2>"$work/err"
+check "eval-perception bad --every: message" contains "$work/err" "--every: expected a whole number"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

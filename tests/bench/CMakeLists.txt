@@ -15,3 +15,8 @@ target_link_libraries(anchorlab_render_bench PRIVATE anchorlab_test_support benc
 add_executable(anchorlab_pcd_sequence_bench pcd_sequence_bench.cpp)
 target_link_libraries(anchorlab_pcd_sequence_bench PRIVATE anchorlab_cloud benchmark::benchmark
                       anchorlab_warnings)
+
+# Perception per stage and in total, sd and qhd, organized vs voxel/RANSAC/k-d tree (issue 4).
+add_executable(anchorlab_perception_bench perception_bench.cpp)
+target_link_libraries(anchorlab_perception_bench PRIVATE anchorlab_cloud benchmark::benchmark
+                      anchorlab_warnings)
