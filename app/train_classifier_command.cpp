@@ -15,6 +15,7 @@
 #include <anchorlab/classification/classifier_trainer.hpp>
 #include <anchorlab/classification/segment_directory.hpp>
 #include <anchorlab/classification/simulated_segments.hpp>
+#include <anchorlab/cloud/organized_segmenter.hpp>
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
@@ -120,6 +121,11 @@ int trainClassifierCommand(const QStringList& arguments) {
                     "DIR"});
   parser.addOption({"seed", "Seed of the stratified 70/30 split (default 1).", "S", "1"});
   parser.addOption({"trees", "Trees in the random forest (default 60).", "N", "60"});
+  parser.addOption({"masks",
+                    "Masks of simulated segments: 'pcl' (the default: the segments PCL's "
+                    "organized segmentation finds, as at run time) or 'truth' (the objects' true "
+                    "visible pixels).",
+                    "pcl|truth", "pcl"});
   parser.addOption({"out", "Save the model (OpenCV FileStorage) and its sidecar.", "MODEL.yml"});
   parser.addOption({"evaluate",
                     "Train nothing: the accuracy and confusion of a saved feature classifier "
@@ -166,6 +172,14 @@ int trainClassifierCommand(const QStringList& arguments) {
                                : config::Config::defaults());
     classification::SimulatedSegmentParams simulated;
     simulated.attributes = params.oracle.attributes;
+    const std::string masks = parser.value("masks").toStdString();
+    if (masks != "pcl" && masks != "truth") {
+      throw InputError("--masks: expected pcl or truth, got '" + masks + "'");
+    }
+    const cloud::OrganizedSegmenter segmenter(params.segmentation);
+    if (masks == "pcl") {
+      simulated.segmenter = &segmenter;
+    }
 
     // Every input is read before anything is trained or written.
     std::vector<sim::Scenario> scenarios;
@@ -202,7 +216,8 @@ int trainClassifierCommand(const QStringList& arguments) {
       sources += " (" + std::to_string(variants) + " variant" + (variants > 1 ? "s" : "") +
                  " each" +
                  (first_variant > 0 ? " from variant " + std::to_string(first_variant) : "") +
-                 ", every " + std::to_string(simulated.frame_stride) + "th frame)";
+                 ", every " + std::to_string(simulated.frame_stride) + "th frame, " +
+                 (masks == "pcl" ? "PCL segments" : "true masks") + ")";
     }
     if (evaluated) {
       return evaluateCommand(*evaluated, segments, sources,

@@ -8,5 +8,5 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$root"  # relative paths, so the sidecar names no machine's folders
 build=${ANCHORLAB_BUILD_DIR:-build}
-"$build/app/anchorlab" train-classifier --scenario all --variants 3 --seed 1 --trees 60 \
+"$build/app/anchorlab" train-classifier --scenario all --variants 3 --seed 1 --trees 60 --masks pcl \
   --out models/classifier/default.yml --json models/classifier/default-training.json

@@ -18,6 +18,7 @@ add_executable(anchorlab_core_tests
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp
   perception/attribute_extractor_test.cpp
+  perception/segmentation_quality_test.cpp
   sim/scenario_test.cpp
   sim/scenario_player_test.cpp
   sim/builtin_scenarios_test.cpp
@@ -45,7 +46,8 @@ add_executable(anchorlab_cloud_tests
   cloud/pcd_sequence_writer_test.cpp
   cloud/pcd_sequence_source_test.cpp
   cloud/pcd_sequence_kill_test.cpp
-  cloud/organized_segmenter_test.cpp)
+  cloud/organized_segmenter_test.cpp
+  cloud/perception_pipeline_test.cpp)
 target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest_main anchorlab_warnings)
 # The real Kinect frame is read from the project's shared data folder (../shared/data).
 target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include <anchorlab/classification/segment_patch.hpp>
 #include <anchorlab/classification/simulated_segments.hpp>
+#include <anchorlab/perception/segmentation_quality.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 namespace anchorlab::classification {
@@ -30,12 +31,23 @@ std::vector<LabelledSegment> simulatedSegments(const sim::Scenario& scenario,
     }
     source.renderFrame(index, frame);
     const sensing::FrameTruth& truth = frame.truth;
-    for (std::size_t i = 0; i < truth.object_ids.size(); ++i) {
-      if (truth.visible_fraction[i] < params.min_visible_fraction) {
-        continue;
+    // (object index, mask) of every segment to label.
+    std::vector<std::pair<std::size_t, cv::Mat>> masks;
+    if (params.segmenter) {
+      for (const perception::Segment& found : params.segmenter->segment(frame).segments) {
+        const int object = perception::majorityObject(truth, found);
+        if (object >= 0) {
+          masks.emplace_back(static_cast<std::size_t>(object), found.mask);
+        }
       }
-      const cv::Mat mask = truth.instance == static_cast<int>(i + 1);
-      if (cv::countNonZero(mask) < params.min_pixels) {
+    } else {
+      for (std::size_t i = 0; i < truth.object_ids.size(); ++i) {
+        masks.emplace_back(i, truth.instance == static_cast<int>(i + 1));
+      }
+    }
+    for (const auto& [i, mask] : masks) {
+      if (truth.visible_fraction[i] < params.min_visible_fraction ||
+          cv::countNonZero(mask) < params.min_pixels) {
         continue;
       }
       LabelledSegment segment;

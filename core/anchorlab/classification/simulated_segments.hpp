@@ -7,6 +7,7 @@
 #include <anchorlab/classification/labelled_segment.hpp>
 #include <anchorlab/common/progress.hpp>
 #include <anchorlab/perception/attribute_extractor.hpp>
+#include <anchorlab/perception/segmenter.hpp>
 #include <anchorlab/sim/scenario.hpp>
 
 namespace anchorlab::classification {
@@ -22,13 +23,18 @@ struct SimulatedSegmentParams {
   int frame_stride = 5;
   /// Attribute extraction over the rendered, noisy points and pixels.
   perception::AttributeExtractor::Params attributes;
+  /// Where the masks come from: null for the objects' true visible pixels, else the segments
+  /// this segmenter finds (each labelled with the class of the object most of its pixels
+  /// show), so a classifier learns the masks it will see at run time. Not owned.
+  const perception::Segmenter* segmenter = nullptr;
 };
 
 /// Labelled segments of a simulated scenario: every `frame_stride`-th frame is rendered with
 /// the Kinect2 model, and each object visible enough becomes a segment whose mask is its true
-/// visible pixels, whose attributes come from the attribute extractor (world frame, z up) and
-/// whose label is its class. `seed` overrides the scenario's. `progress` (may be null) is told
-/// the fraction of frames done and polled for cancellation (throws Cancelled).
+/// visible pixels (or the segmenter's segment of it), whose attributes come from the attribute
+/// extractor (world frame, z up) and whose label is its class. `seed` overrides the scenario's.
+/// `progress` (may be null) is told the fraction of frames done and polled for cancellation (throws
+/// Cancelled).
 std::vector<LabelledSegment> simulatedSegments(const sim::Scenario& scenario,
                                                const SimulatedSegmentParams& params,
                                                std::optional<std::uint64_t> seed = std::nullopt,

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
@@ -88,8 +89,7 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
 
   start = Clock::now();
   std::vector<pcl::ModelCoefficients> planes;
-  const std::vector<int> coarse_plane =
-      findPlanes(coarse, normals, scale / (step * step), planes);
+  const std::vector<int> coarse_plane = findPlanes(coarse, normals, scale / (step * step), planes);
   std::vector<bool> coarse_on_plane(coarse_plane.size());
   std::transform(coarse_plane.begin(), coarse_plane.end(), coarse_on_plane.begin(),
                  [](int plane) { return plane >= 0; });
@@ -210,18 +210,74 @@ std::vector<perception::Segment> OrganizedSegmenter::clusterCandidates(
   std::vector<pcl::PointIndices> clusters;
   components.segment(component_labels, clusters);
 
+  std::vector<std::vector<int>> kept;
+  for (pcl::PointIndices& cluster : clusters) {
+    if (cluster.indices.size() >= min_points && !liesInPlane(cloud, cluster.indices, planes)) {
+      kept.push_back(std::move(cluster.indices));
+    }
+  }
+  const double scale = params_.scale_counts ? countScale(frame) : 1.0;
+  joinFragments(cloud, kept,
+                static_cast<std::size_t>(std::round(params_.fragment_max_points * scale)));
   const auto width = static_cast<int>(cloud.width);
   std::vector<std::vector<int>> lists;
-  for (pcl::PointIndices& cluster : clusters) {
-    if (cluster.indices.size() < min_points || liesInPlane(cloud, cluster.indices, planes)) {
-      continue;
-    }
-    for (int& index : cluster.indices) {  // window → frame pixel index
+  for (std::vector<int>& cluster : kept) {
+    for (int& index : cluster) {  // window → frame pixel index
       index = (window.y + index / width) * frame.points.cols + window.x + index % width;
     }
-    lists.push_back(std::move(cluster.indices));
+    lists.push_back(std::move(cluster));
   }
   return segmentsFromPixelLists(lists, frame.points.cols, frame.points.rows, min_points);
+}
+
+void OrganizedSegmenter::joinFragments(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                       std::vector<std::vector<int>>& clusters,
+                                       std::size_t max_fragment) const {
+  // A small cluster close to a larger one is a piece of it (a thumb cut off from its palm by
+  // the hand's hollow, a handle behind its rim): joined, it does not become an object of its
+  // own. Closeness is the gap between the clusters' 3-D boxes.
+  if (params_.fragment_join_m <= 0.0 || clusters.size() < 2) {
+    return;
+  }
+  std::vector<Eigen::AlignedBox3f> boxes;
+  for (const std::vector<int>& cluster : clusters) {
+    Eigen::AlignedBox3f box;
+    for (const int index : cluster) {
+      box.extend(cloud[static_cast<std::size_t>(index)].getVector3fMap());
+    }
+    boxes.push_back(box);
+  }
+  std::vector<std::size_t> order(clusters.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return clusters[a].size() < clusters[b].size(); });
+  for (const std::size_t small : order) {
+    if (clusters[small].empty() || clusters[small].size() > max_fragment) {
+      continue;
+    }
+    std::size_t best = small;
+    float best_gap = static_cast<float>(params_.fragment_join_m);
+    for (std::size_t other = 0; other < clusters.size(); ++other) {
+      if (other == small || clusters[other].size() <= clusters[small].size()) {
+        continue;
+      }
+      const Eigen::Vector3f gap = (boxes[small].min() - boxes[other].max())
+                                      .cwiseMax(boxes[other].min() - boxes[small].max())
+                                      .cwiseMax(Eigen::Vector3f::Zero());
+      if (gap.norm() < best_gap) {
+        best_gap = gap.norm();
+        best = other;
+      }
+    }
+    if (best != small) {
+      clusters[best].insert(clusters[best].end(), clusters[small].begin(), clusters[small].end());
+      boxes[best].extend(boxes[small]);
+      clusters[small].clear();
+    }
+  }
+  clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                [](const std::vector<int>& c) { return c.empty(); }),
+                 clusters.end());
 }
 
 bool OrganizedSegmenter::liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,

@@ -44,6 +44,8 @@ class OrganizedSegmenter : public perception::Segmenter {
       const sensing::RgbdFrame& frame, const cv::Rect& window,
       const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& on_plane,
       const std::vector<pcl::ModelCoefficients>& planes, std::size_t min_points) const;
+  void joinFragments(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                     std::vector<std::vector<int>>& clusters, std::size_t max_fragment) const;
   bool liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
                    const std::vector<pcl::ModelCoefficients>& planes) const;
 

@@ -70,6 +70,31 @@ TEST(OrganizedSegmenterTest, FullResolutionPlanesFindTheSameObjects) {
                                 3);
 }
 
+TEST(OrganizedSegmenterTest, AFragmentCutOffFromItsObjectJoinsIt) {
+  // unexpected-reveal's first second: the cupped hand's hollow cuts a piece of it off the palm
+  // in some frames. Joined, the hand is one segment in every frame.
+  perception::SegmentationParams params = tableParams();
+  perception::SegmentationParams apart_params = params;
+  apart_params.fragment_join_m = 0.0;
+  const OrganizedSegmenter joining(params);
+  const OrganizedSegmenter apart(apart_params);
+  std::size_t split_frames = 0;
+  for (std::size_t index = 0; index < 30; index += 3) {
+    const sensing::RgbdFrame frame = renderedFrame("unexpected-reveal", index);
+    auto handSegments = [&](const perception::SegmentationResult& result) {
+      std::size_t count = 0;
+      for (const perception::Segment& segment : result.segments) {
+        const int object = perception::majorityObject(frame.truth, segment);
+        count += object >= 0 && frame.truth.object_ids[static_cast<std::size_t>(object)] == "hand";
+      }
+      return count;
+    };
+    split_frames += handSegments(apart.segment(frame)) > 1 ? 1 : 0;
+    EXPECT_EQ(handSegments(joining.segment(frame)), 1u) << "frame " << index;
+  }
+  EXPECT_GT(split_frames, 0u);
+}
+
 TEST(OrganizedSegmenterTest, TheUnorganizedPipelineFindsThemToo) {
   NaiveSegmenter::Params params;
   params.workspace = tableParams().workspace;
