@@ -60,7 +60,7 @@ perception:
     # A cluster of at most this many points whose 3-D box is closer than fragment_join_m
     # (metres) to a larger cluster's is a piece of it (a thumb cut off from its palm).
     fragment_max_points: 600
-    fragment_join_m: 0.02
+    fragment_join_m: 0.01
     scale_counts: true
     # Only points inside this box (in the named target frame) become objects; frames in
     # another frame (a camera without a known pose) are not cropped. The default is the

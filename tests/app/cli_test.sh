@@ -302,6 +302,7 @@ sys.exit(0 if any(e['anchor'].startswith('cup-') for e in r['events']) else 1)"
 "$anchorlab" eval-perception --scenario simple-occlusion --every 40 --json "$work/eval.json" >"$work/eval.out" 2>&1
 check "eval-perception exits 0" [ $? -eq 0 ]
 check "eval-perception prints the table" contains "$work/eval.out" "simple-occlusion"
+check "eval-perception JSON matches its schema" validate eval-perception.schema.json "$work/eval.json"
 check "eval-perception: every visible object found" "$python" -c "
 import json,sys; t=json.load(open('$work/eval.json'))['total']
 sys.exit(0 if t['expected']>0 and t['found_fraction']>=0.95 and t['merged']==0 else 1)"

@@ -50,7 +50,7 @@ struct SegmentationParams {
   int fragment_max_points = 600;
   /// …whose 3-D box is closer than this to a larger cluster's joins it (a thumb cut off from
   /// its palm); 0 joins nothing. Metres.
-  double fragment_join_m = 0.02;
+  double fragment_join_m = 0.01;
   /// A cluster with at least this fraction of its points within the distance threshold of a
   /// plane is a piece of that plane the normals missed (noisy far table, shadow borders),
   /// not an object.
