@@ -1,3 +1,5 @@
+#include <cstdio>
+
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 
@@ -20,8 +22,9 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     try {
       result = perception_->perceive(rgbd);
     } catch (const InputError& e) {
-      result.warnings.push_back(frames_->name() + ": frame at " + std::to_string(rgbd.time_s) +
-                                " s: " + e.what());
+      char time[32];
+      std::snprintf(time, sizeof time, "%.3f", rgbd.time_s);
+      result.warnings.push_back(frames_->name() + ": frame at " + time + " s: " + e.what());
     }
     warnings_.insert(warnings_.end(), result.warnings.begin(), result.warnings.end());
     frame.time_s = rgbd.time_s;
