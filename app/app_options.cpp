@@ -16,6 +16,12 @@
 
 namespace anchorlab::app {
 
+config::Config configFrom(const QCommandLineParser& parser) {
+  return parser.isSet("config")
+             ? config::Config::withOverrides(parser.value("config").toStdString())
+             : config::Config::defaults();
+}
+
 void addCommonOptions(QCommandLineParser& parser) {
   parser.addOption(
       {"config", "YAML file laid over the defaults (resources/config/anchorlab.yaml).", "FILE"});
@@ -62,9 +68,7 @@ void addCommonOptions(QCommandLineParser& parser) {
 
 CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
   CommonInputs inputs;
-  const config::Config config =
-      parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                             : config::Config::defaults();
+  const config::Config config = configFrom(parser);
   inputs.params = config::readStageParams(config);
   if (parser.isSet("classifier")) {
     inputs.params.classifier.model = parser.value("classifier").toStdString();

@@ -22,6 +22,10 @@ struct CommonInputs {
   std::shared_ptr<const anchoring::Matcher> matcher;
 };
 
+/// The defaults with the --config file of `parser` laid over them, when one is given.
+/// Throws InputError naming the file or key.
+config::Config configFrom(const QCommandLineParser& parser);
+
 /// Adds --config, --scenario, --seed, --percepts, --sequence, --perception and --matcher to
 /// `parser`.
 void addCommonOptions(QCommandLineParser& parser);

@@ -7,6 +7,8 @@
 
 #include <anchorlab/config/stage_params.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 
 int configCommand(const QStringList& arguments) {
@@ -26,9 +28,7 @@ int configCommand(const QStringList& arguments) {
     return 0;
   }
   try {
-    const config::Config config =
-        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                               : config::Config::defaults();
+    const config::Config config = configFrom(parser);
     config::readStageParams(config);  // the same checks every other verb makes
     std::fputs(config.dump().c_str(), stdout);
     return 0;

@@ -16,6 +16,8 @@
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 namespace {
 
@@ -115,9 +117,7 @@ int evalPerceptionCommand(const QStringList& arguments) {
     return 0;
   }
   try {
-    const config::Config config =
-        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                               : config::Config::defaults();
+    const config::Config config = configFrom(parser);
     const config::StageParams params = config::readStageParams(config);
     bool ok = false;
     const int every = parser.value("every").toInt(&ok);

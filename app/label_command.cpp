@@ -13,6 +13,8 @@
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 
 int labelCommand(const QStringList& arguments) {
@@ -63,9 +65,7 @@ int labelCommand(const QStringList& arguments) {
         throw InputError("--seed: expected a whole number ≥ 0");
       }
     }
-    const config::StageParams params = config::readStageParams(
-        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                               : config::Config::defaults());
+    const config::StageParams params = config::readStageParams(configFrom(parser));
     std::vector<sim::Scenario> scenarios;
     for (const QString& name : parser.values("scenario")) {
       if (name == "all") {

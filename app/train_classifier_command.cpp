@@ -23,6 +23,8 @@
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 namespace {
 
@@ -167,9 +169,7 @@ int trainClassifierCommand(const QStringList& arguments) {
     if (!ok) {
       throw InputError("--seed: expected a whole number ≥ 0");
     }
-    const config::StageParams params = config::readStageParams(
-        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                               : config::Config::defaults());
+    const config::StageParams params = config::readStageParams(configFrom(parser));
     classification::SimulatedSegmentParams simulated;
     simulated.attributes = params.oracle.attributes;
     const std::string masks = parser.value("masks").toStdString();

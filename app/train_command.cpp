@@ -18,6 +18,8 @@
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/learning/matcher_trainer.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 namespace {
 
@@ -82,9 +84,7 @@ int trainCommand(const QStringList& arguments) {
     if (!ok) {
       throw InputError("--seed: expected a whole number ≥ 0");
     }
-    const config::StageParams params = config::readStageParams(
-        parser.isSet("config") ? config::Config::withOverrides(parser.value("config").toStdString())
-                               : config::Config::defaults());
+    const config::StageParams params = config::readStageParams(configFrom(parser));
     std::vector<learning::LabelledPair> pairs;
     std::string sources;
     for (const QString& path : parser.values("labels")) {

@@ -11,16 +11,13 @@
 #include <pcl/segmentation/plane_refinement_comparator.h>
 
 #include <anchorlab/cloud/organized_segmenter.hpp>
+#include <anchorlab/common/stopwatch.hpp>
 
 namespace anchorlab::cloud {
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 double planeDistance(const pcl::ModelCoefficients& plane, const pcl::PointXYZ& p) {
   const std::vector<float>& c = plane.values;

@@ -1,6 +1,7 @@
 #include <chrono>
 #include <numeric>
 
+#include <anchorlab/common/stopwatch.hpp>
 #include <anchorlab/perception/perception_pipeline.hpp>
 #include <anchorlab/perception/segmentation_quality.hpp>
 
@@ -8,10 +9,6 @@ namespace anchorlab::perception {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 }  // namespace
 

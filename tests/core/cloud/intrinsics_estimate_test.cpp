@@ -56,8 +56,7 @@ TEST(IntrinsicsEstimate, TooFewPointsGiveNoEstimate) {
 // PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
 // read from the project's shared data folder.
 TEST_F(SequenceTest, RealKinectFramePlaysWithPlausibleIntrinsics) {
-  const test::fs::path real =
-      test::fs::path(ANCHORLAB_SOURCE_DIR) / "../shared/data/pcl/milk_cartoon_all_small_clorox.pcd";
+  const test::fs::path real = test::realKinectFrame();
   if (!test::fs::exists(real)) {
     GTEST_SKIP() << real << " is not there";
   }

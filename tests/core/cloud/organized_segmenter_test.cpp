@@ -11,6 +11,7 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/perception/segmentation_quality.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/renderer.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "sequence_test_support.hpp"
@@ -163,6 +164,32 @@ TEST(OrganizedSegmenterTest, AWallFillingTheViewIsOnePlaneAndNoObject) {
   EXPECT_EQ(result.warning, "every valid point is on a plane");
 }
 
+TEST(OrganizedSegmenterTest, OneObjectFillingTheViewIsOneSegment) {
+  // A ball 0.5 m across, its centre 0.32 m in front of the camera: it covers the whole image.
+  sim::SceneObject ball;
+  ball.id = "ball";
+  ball.class_label = "ball";
+  ball.shape = sim::Shape::kSphere;
+  ball.size_m = Eigen::Vector3d(0.5, 0.5, 0.5);
+  ball.color_rgb = Eigen::Vector3d(0.8, 0.2, 0.1);
+  ball.pose = Eigen::Translation3d(0.0, -0.58, 0.35) * Eigen::Isometry3d::Identity();
+  sim::Scene scene;
+  scene.objects = {ball};
+  sim::CameraPose pose;
+  pose.position_m = Eigen::Vector3d(0.0, -0.9, 0.6);
+  pose.look_at_m = Eigen::Vector3d(0.0, -0.58, 0.6);
+  const sim::Renderer renderer(sim::kinect2Preset("qhd"), pose, sim::NoiseModel{});
+  const sensing::RgbdFrame frame = sim::toRgbdFrame(renderer.render(scene, 1, 0), scene, 0.0);
+  ASSERT_GT(frame.truth.visible_fraction[0], 0.0);
+  const cv::Mat ball_pixels = frame.truth.instance == 1;
+  ASSERT_EQ(cv::countNonZero(ball_pixels), 960 * 540);  // nothing else in view
+  const perception::SegmentationResult result = OrganizedSegmenter().segment(frame);
+  EXPECT_TRUE(result.plane_inliers.empty());
+  EXPECT_EQ(result.warning, "no plane found: objects are clustered without a supporting surface");
+  ASSERT_EQ(result.segments.size(), 1u);
+  EXPECT_GT(result.segments[0].pixel_indices.size(), 960u * 540u * 3 / 4);
+}
+
 TEST(OrganizedSegmenterTest, UnorganizedAndMismatchedFramesAreRejectedWithAClearMessage) {
   sensing::RgbdFrame frame = renderedFrame("simple-occlusion", 0, "sd");
   sensing::RgbdFrame unorganized = frame;
@@ -195,8 +222,7 @@ TEST(OrganizedSegmenterTest, UnorganizedAndMismatchedFramesAreRejectedWithAClear
 using RealFrameTest = test::SequenceTest;
 
 TEST_F(RealFrameTest, FindsTheFloorAndTheThreeStandingObjectsOfARealKinectFrame) {
-  const test::fs::path real =
-      test::fs::path(ANCHORLAB_SOURCE_DIR) / "../shared/data/pcl/milk_cartoon_all_small_clorox.pcd";
+  const test::fs::path real = test::realKinectFrame();
   if (!test::fs::exists(real)) {
     GTEST_SKIP() << real << " is not there";
   }

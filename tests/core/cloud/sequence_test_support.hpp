@@ -33,6 +33,12 @@ class SequenceTest : public ::testing::Test {
   fs::path root_;
 };
 
+/// PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
+/// a real organized Kinect v1 frame in the project's shared data folder.
+inline fs::path realKinectFrame() {
+  return fs::path(ANCHORLAB_SOURCE_DIR) / "../shared/data/pcl/milk_cartoon_all_small_clorox.pcd";
+}
+
 /// The first `count` frames of the shell game, rendered with noise by the `preset` camera.
 inline std::vector<sensing::RgbdFrame> shellGameFrames(std::size_t count,
                                                        const std::string& preset = "sd") {
