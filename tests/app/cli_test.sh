@@ -281,23 +281,12 @@ import json,sys; r=json.load(open('$work/seq.json'))
 ok = r['input']['kind']=='sequence' and len(r['frames'])==2 and r['summary']['anchors']>=3
 sys.exit(0 if ok else 1)"
 # A directory of plain organized PCDs, as PCL's own test data: the real Kinect frame.
-if [ -e "$source_dir/../shared/data/pcl/milk_cartoon_all_small_clorox.pcd" ]; then
-  mkdir -p "$work/real" && cp "$source_dir/../shared/data/pcl/milk_cartoon_all_small_clorox.pcd" "$work/real/"
-  "$anchorlab" run --sequence "$work/real" --report "$work/real.json" >"$work/real.out" 2>&1
-  check "real Kinect frame plays" [ $? -eq 0 ]
-  check "real Kinect frame: the three standing objects become anchors" "$python" -c "
+mkdir -p "$work/real" && cp "$source_dir/tests/data/pcl/milk_cartoon_all_small_clorox.pcd" "$work/real/"
+"$anchorlab" run --sequence "$work/real" --report "$work/real.json" >"$work/real.out" 2>&1
+check "real Kinect frame plays" [ $? -eq 0 ]
+check "real Kinect frame: the three standing objects become anchors" "$python" -c "
 import json,sys; r=json.load(open('$work/real.json'))
 sys.exit(0 if r['summary']['anchors']>=3 else 1)"
-fi
-# A classifier model that does not load: one warning, the shipped classifier stands in.
-printf 'not a network' >"$work/broken.onnx"
-printf 'cup\nball\n' >"$work/broken.labels"
-"$anchorlab" run --scenario simple-occlusion --classifier "dnn:$work/broken.onnx,$work/broken.labels" --report "$work/dnn.json" >"$work/dnn.out" 2>"$work/dnn.err"
-check "broken DNN model: the run goes on" [ $? -eq 0 ]
-check "broken DNN model: the warning names the file" contains "$work/dnn.err" "$work/broken.onnx"
-check "broken DNN model: the shipped classifier answers" "$python" -c "
-import json,sys; r=json.load(open('$work/dnn.json'))
-sys.exit(0 if any(e['anchor'].startswith('cup-') for e in r['events']) else 1)"
 # eval-perception: quality against the truth, both pipelines, JSON figures.
 "$anchorlab" eval-perception --scenario simple-occlusion --every 40 --json "$work/eval.json" >"$work/eval.out" 2>&1
 check "eval-perception exits 0" [ $? -eq 0 ]

@@ -49,6 +49,6 @@ add_executable(anchorlab_cloud_tests
   cloud/organized_segmenter_test.cpp
   cloud/perception_pipeline_test.cpp)
 target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest_main anchorlab_warnings)
-# The real Kinect frame is read from the project's shared data folder (../shared/data).
+# The real Kinect frame is read from tests/data (a copy of the project's shared data).
 target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_cloud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

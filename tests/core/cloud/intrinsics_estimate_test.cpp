@@ -54,12 +54,10 @@ TEST(IntrinsicsEstimate, TooFewPointsGiveNoEstimate) {
 }
 
 // PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
-// read from the project's shared data folder.
+// copied into tests/data.
 TEST_F(SequenceTest, RealKinectFramePlaysWithPlausibleIntrinsics) {
   const test::fs::path real = test::realKinectFrame();
-  if (!test::fs::exists(real)) {
-    GTEST_SKIP() << real << " is not there";
-  }
+  ASSERT_TRUE(test::fs::exists(real)) << real;
   test::fs::copy_file(real, root_ / real.filename());
   PcdSequenceSource source(root_.string(), {});
   sensing::RgbdFrame frame;

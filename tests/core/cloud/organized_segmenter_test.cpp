@@ -218,14 +218,12 @@ TEST(OrganizedSegmenterTest, UnorganizedAndMismatchedFramesAreRejectedWithAClear
 // PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception):
 // a real Kinect frame. A working segmentation finds the floor as the dominant plane and the
 // three standing objects (blue detergent bottle, milk carton, white Clorox bottle), with the
-// bottle cut by the lower image edge as a fourth, partial cluster (../shared/data/README.md).
+// bottle cut by the lower image edge as a fourth, partial cluster (tests/data/README.md).
 using RealFrameTest = test::SequenceTest;
 
 TEST_F(RealFrameTest, FindsTheFloorAndTheThreeStandingObjectsOfARealKinectFrame) {
   const test::fs::path real = test::realKinectFrame();
-  if (!test::fs::exists(real)) {
-    GTEST_SKIP() << real << " is not there";
-  }
+  ASSERT_TRUE(test::fs::exists(real)) << real;
   test::fs::copy_file(real, root_ / real.filename());
   PcdSequenceSource source(root_.string(), {});
   sensing::RgbdFrame frame;

@@ -34,9 +34,9 @@ class SequenceTest : public ::testing::Test {
 };
 
 /// PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
-/// a real organized Kinect v1 frame in the project's shared data folder.
+/// a real organized Kinect v1 frame, copied into tests/data (tests/data/README.md).
 inline fs::path realKinectFrame() {
-  return fs::path(ANCHORLAB_SOURCE_DIR) / "../shared/data/pcl/milk_cartoon_all_small_clorox.pcd";
+  return fs::path(ANCHORLAB_SOURCE_DIR) / "tests/data/pcl/milk_cartoon_all_small_clorox.pcd";
 }
 
 /// The first `count` frames of the shell game, rendered with noise by the `preset` camera.
