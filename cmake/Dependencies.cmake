@@ -21,3 +21,7 @@ add_library(anchorlab_pcl INTERFACE)
 target_include_directories(anchorlab_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(anchorlab_pcl INTERFACE ${PCL_LIBRARIES})
 target_compile_definitions(anchorlab_pcl INTERFACE ${PCL_DEFINITIONS})
+
+# SWI-Prolog, embedded for the DDC reasoner (Debian's swi-prolog-core ships SWIPLConfig.cmake
+# with the libswipl target). Only the anchorlab_reasoning target links it.
+find_package(SWIPL 9 REQUIRED)

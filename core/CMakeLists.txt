@@ -152,3 +152,14 @@ add_library(anchorlab_cloud STATIC
   anchorlab/cloud/organized_segmenter.cpp
   anchorlab/cloud/naive_segmenter.cpp)
 target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVATE anchorlab_warnings)
+
+# anchorlab_reasoning: the embedded SWI-Prolog and the DDC reasoner on it; the only target that
+# includes SWI-Prolog.h. The bootstrap predicates are compiled in.
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/prolog_bootstrap.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
+                     anchorlab::reasoning::detail kPrologBootstrapText)
+add_library(anchorlab_reasoning STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
+  anchorlab/reasoning/prolog_engine.cpp)
+target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
+                      anchorlab_warnings)

@@ -52,3 +52,9 @@ target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest
 # The real Kinect frame is read from tests/data (a copy of the project's shared data).
 target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_cloud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# The embedded SWI-Prolog in its own executable: one Prolog runtime per process.
+add_executable(anchorlab_reasoning_tests reasoning/prolog_engine_test.cpp)
+target_link_libraries(anchorlab_reasoning_tests PRIVATE anchorlab_reasoning GTest::gtest_main
+                      anchorlab_warnings)
+gtest_discover_tests(anchorlab_reasoning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

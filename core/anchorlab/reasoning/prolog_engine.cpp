@@ -1,0 +1,136 @@
+#include <stdexcept>
+
+#include <SWI-Prolog.h>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/reasoning/prolog_engine.hpp>
+
+namespace anchorlab::reasoning {
+namespace detail {
+extern const char kPrologBootstrapText[];
+}  // namespace detail
+
+namespace {
+
+// Text of a Prolog string or atom term.
+std::string textOf(term_t term) {
+  char* chars = nullptr;
+  if (!PL_get_chars(term, &chars, CVT_ATOM | CVT_STRING | REP_UTF8 | BUF_DISCARDABLE)) {
+    throw std::runtime_error("embedded Prolog: a result is not text");
+  }
+  return chars;
+}
+
+// Runs `text` (a term "Vars-Goal" whose Vars is unified with `argument` first) once.
+bool callWithText(const char* goal_text, const std::string& argument) {
+  const fid_t frame = PL_open_foreign_frame();
+  const term_t pair = PL_new_term_ref();
+  const term_t var = PL_new_term_ref();
+  const term_t goal = PL_new_term_ref();
+  const bool ok = PL_chars_to_term(goal_text, pair) && PL_get_arg(1, pair, var) &&
+                  PL_get_arg(2, pair, goal) &&
+                  PL_unify_chars(var, PL_STRING | REP_UTF8, argument.size(), argument.c_str()) &&
+                  PL_call(goal, nullptr);
+  PL_discard_foreign_frame(frame);
+  return ok;
+}
+
+}  // namespace
+
+PrologEngine& PrologEngine::instance() {
+  static PrologEngine engine;
+  return engine;
+}
+
+PrologEngine::PrologEngine() {
+  // Quiet, no signal handlers of its own (the host owns SIGINT), no terminal, no user packs
+  // or init file: the embedded runtime must behave the same on every machine.
+  static char arg0[] = "anchorlab", arg1[] = "-q", arg2[] = "--no-signals", arg3[] = "--no-tty",
+              arg4[] = "--no-packs", arg5[] = "-f", arg6[] = "none";
+  static char* argv[] = {arg0, arg1, arg2, arg3, arg4, arg5, arg6, nullptr};
+  if (!PL_is_initialised(nullptr, nullptr) && !PL_initialise(7, argv)) {
+    throw std::runtime_error(
+        "embedded Prolog: SWI-Prolog did not start (is swi-prolog-core "
+        "installed?)");
+  }
+  if (!callWithText("T-(open_string(T, S), load_files(anchorlab_bootstrap, [stream(S)]), "
+                    "close(S))",
+                    detail::kPrologBootstrapText)) {
+    throw std::runtime_error("embedded Prolog: the bootstrap predicates did not load");
+  }
+}
+
+void PrologEngine::attachThread() {
+  if (PL_thread_self() == -1 && PL_thread_attach_engine(nullptr) < 0) {
+    throw std::runtime_error("embedded Prolog: no engine for this thread");
+  }
+}
+
+void PrologEngine::consult(const std::string& path) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  attachThread();
+  const fid_t frame = PL_open_foreign_frame();
+  const term_t args = PL_new_term_refs(2);
+  static const predicate_t consult = PL_predicate("anchorlab_consult", 2, "anchorlab_bootstrap");
+  std::string problems;
+  if (!PL_unify_chars(args, PL_ATOM | REP_UTF8, path.size(), path.c_str()) ||
+      !PL_call_predicate(nullptr, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, consult, args)) {
+    problems = path + ": could not be loaded";
+  } else {
+    const term_t tail = PL_copy_term_ref(args + 1);
+    const term_t head = PL_new_term_ref();
+    while (PL_get_list(tail, head, tail)) {
+      problems += (problems.empty() ? "" : "; ") + textOf(head);
+    }
+  }
+  PL_discard_foreign_frame(frame);
+  if (!problems.empty()) {
+    throw InputError(problems);
+  }
+}
+
+std::vector<Bindings> PrologEngine::solutions(const std::string& goal, std::size_t limit) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  attachThread();
+  const fid_t frame = PL_open_foreign_frame();
+  const term_t args = PL_new_term_refs(4);
+  static const predicate_t solve = PL_predicate("anchorlab_solutions", 4, "anchorlab_bootstrap");
+  std::vector<Bindings> rows;
+  std::string error;
+  if (!PL_unify_chars(args, PL_STRING | REP_UTF8, goal.size(), goal.c_str()) ||
+      !PL_unify_int64(args + 1, static_cast<int64_t>(limit)) ||
+      !PL_call_predicate(nullptr, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, solve, args)) {
+    error = "the query could not be run";
+  } else {
+    error = textOf(args + 3);
+    const term_t row_tail = PL_copy_term_ref(args + 2);
+    const term_t row = PL_new_term_ref();
+    const term_t pair_tail = PL_new_term_ref();
+    const term_t pair = PL_new_term_ref();
+    const term_t part = PL_new_term_ref();
+    while (PL_get_list(row_tail, row, row_tail)) {
+      Bindings bindings;
+      if (!PL_put_term(pair_tail, row)) {
+        break;
+      }
+      while (PL_get_list(pair_tail, pair, pair_tail)) {
+        std::string name, value;
+        if (PL_get_arg(1, pair, part)) {
+          name = textOf(part);
+        }
+        if (PL_get_arg(2, pair, part)) {
+          value = textOf(part);
+        }
+        bindings.emplace_back(std::move(name), std::move(value));
+      }
+      rows.push_back(std::move(bindings));
+    }
+  }
+  PL_discard_foreign_frame(frame);
+  if (!error.empty()) {
+    throw std::runtime_error(goal + ": " + error);
+  }
+  return rows;
+}
+
+}  // namespace anchorlab::reasoning

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace anchorlab::reasoning {
+
+/// One solution of a goal: each named variable with its value written as Prolog text
+/// (quoted, e.g. `'cup-2'`), in the order the variables appear in the goal.
+using Bindings = std::vector<std::pair<std::string, std::string>>;
+
+/// The process's embedded SWI-Prolog (Debian's libswipl), the runtime of the DDC reasoner.
+/// SWI-Prolog runs one runtime per process, so this is a process-wide object, started on first
+/// use. Calls from several threads are serialised; a thread gets its own Prolog engine on its
+/// first call.
+class PrologEngine {
+ public:
+  /// The engine, started on the first call. Throws std::runtime_error when SWI-Prolog cannot
+  /// start (its home directory missing, say).
+  static PrologEngine& instance();
+
+  /// Loads (or reloads) the Prolog file at `path`. Throws InputError naming every problem as
+  /// SWI-Prolog words it, e.g. "model.pl:12:8: Syntax error: Operator expected", joined by
+  /// "; " — a file that does not exist, a syntax error, an error raised while loading.
+  void consult(const std::string& path);
+
+  /// Up to `limit` solutions of `goal` (Prolog text, e.g. "under(block, C)"). Throws
+  /// std::runtime_error with SWI-Prolog's message for a goal that does not parse or raises.
+  std::vector<Bindings> solutions(const std::string& goal, std::size_t limit = 1000);
+
+  PrologEngine(const PrologEngine&) = delete;
+  PrologEngine& operator=(const PrologEngine&) = delete;
+
+ private:
+  PrologEngine();
+  void attachThread();
+
+  std::mutex mutex_;
+};
+
+}  // namespace anchorlab::reasoning
