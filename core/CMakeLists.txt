@@ -158,8 +158,12 @@ target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVAT
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/prolog_bootstrap.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
                      anchorlab::reasoning::detail kPrologBootstrapText)
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_model.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
+                     anchorlab::reasoning::detail kDdcModelText)
 add_library(anchorlab_reasoning STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
   anchorlab/reasoning/prolog_engine.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
                       anchorlab_warnings)

@@ -8,6 +8,7 @@
 namespace anchorlab::reasoning {
 namespace detail {
 extern const char kPrologBootstrapText[];
+extern const char kDdcModelText[];
 }  // namespace detail
 
 namespace {
@@ -57,6 +58,10 @@ PrologEngine::PrologEngine() {
                     "close(S))",
                     detail::kPrologBootstrapText)) {
     throw std::runtime_error("embedded Prolog: the bootstrap predicates did not load");
+  }
+  if (!callWithText("T-(open_string(T, S), load_files(ddc_model, [stream(S)]), close(S))",
+                    detail::kDdcModelText)) {
+    throw std::runtime_error("embedded Prolog: the DDC model reader did not load");
   }
 }
 

@@ -12,7 +12,9 @@ namespace anchorlab::reasoning {
 /// (quoted, e.g. `'cup-2'`), in the order the variables appear in the goal.
 using Bindings = std::vector<std::pair<std::string, std::string>>;
 
-/// The process's embedded SWI-Prolog (Debian's libswipl), the runtime of the DDC reasoner.
+/// The process's embedded SWI-Prolog (Debian's libswipl), the runtime of the DDC reasoner, with
+/// anchorlab's Prolog compiled in: the bootstrap predicates and the DDC model reader
+/// (`ddc_model:ddc_load_model/3`).
 /// SWI-Prolog runs one runtime per process, so this is a process-wide object, started on first
 /// use. Calls from several threads are serialised; a thread gets its own Prolog engine on its
 /// first call.
