@@ -161,7 +161,11 @@ anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/prolog_boot
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_model.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
                      anchorlab::reasoning::detail kDdcModelText)
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_distributions.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
+                     anchorlab::reasoning::detail kDdcDistributionsText)
 add_library(anchorlab_reasoning STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
   anchorlab/reasoning/prolog_engine.cpp)

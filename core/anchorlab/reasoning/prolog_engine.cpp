@@ -9,6 +9,7 @@ namespace anchorlab::reasoning {
 namespace detail {
 extern const char kPrologBootstrapText[];
 extern const char kDdcModelText[];
+extern const char kDdcDistributionsText[];
 }  // namespace detail
 
 namespace {
@@ -62,6 +63,11 @@ PrologEngine::PrologEngine() {
   if (!callWithText("T-(open_string(T, S), load_files(ddc_model, [stream(S)]), close(S))",
                     detail::kDdcModelText)) {
     throw std::runtime_error("embedded Prolog: the DDC model reader did not load");
+  }
+  if (!callWithText("T-(open_string(T, S), load_files(ddc_distributions, [stream(S)]), "
+                    "close(S))",
+                    detail::kDdcDistributionsText)) {
+    throw std::runtime_error("embedded Prolog: the DDC distributions did not load");
   }
 }
 

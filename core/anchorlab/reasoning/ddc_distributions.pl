@@ -1,0 +1,194 @@
+% Sampling and densities of the DDC distributions (README "Reasoning"), the numbers the particle
+% filter draws and weighs by. Random numbers come from SWI-Prolog's generator, seeded with
+% ddc_seed/1, so a run repeats. Compiled into anchorlab after the model reader.
+%
+%   val(V)                      V itself (a point mass)
+%   finite([P1:V1, ...])        Vi with probability Pi (normalised)
+%   uniform([V1, ...])          each Vi alike
+%   gaussian(Mean, Variance)    scalar: a number; or Mean a list of n numbers and Variance the
+%                               n x n covariance flattened row by row
+%   indepGaussians([(M, C), ...])  independent gaussian/2 draws, values concatenated in a list
+%   beta(A, B)                  on [0, 1], A, B > 0
+:- module(ddc_distributions, [ddc_seed/1, ddc_sample/2, ddc_density/3]).
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%!  ddc_seed(+Seed) is det.
+ddc_seed(Seed) :- set_random(seed(Seed)).
+
+%!  ddc_sample(+Distribution, -Value) is det.
+%   Throws domain_error(ddc_distribution, D) for a malformed distribution.
+ddc_sample(val(V), V) :- !.
+ddc_sample(finite(Pairs), V) :- !,
+    finite_total(Pairs, Total),
+    U is random_float * Total,
+    pick(Pairs, U, V).
+ddc_sample(uniform(Values), V) :- !,
+    must(is_list(Values), uniform(Values)),
+    length(Values, N),
+    must(N > 0, uniform(Values)),
+    I is random(N),
+    nth0(I, Values, V).
+ddc_sample(gaussian(Mean, Var), V) :- number(Mean), !,
+    must(number(Var), gaussian(Mean, Var)),
+    must(Var >= 0, gaussian(Mean, Var)),
+    standard_normal(Z),
+    V is Mean + sqrt(Var) * Z.
+ddc_sample(gaussian(Mean, Cov), V) :- is_list(Mean), !,
+    cholesky_of(Mean, Cov, L),
+    maplist([_, Z]>>standard_normal(Z), Mean, Zs),
+    lower_times(L, Zs, LZ),
+    maplist([M, D, X]>>(X is M + D), Mean, LZ, V).
+ddc_sample(indepGaussians(Parts), V) :- !,
+    must(is_list(Parts), indepGaussians(Parts)),
+    maplist([(M, C), X]>>ddc_sample(gaussian(M, C), X), Parts, Xs),
+    flatten_values(Xs, V).
+ddc_sample(beta(A, B), V) :- !,
+    must((number(A), number(B), A > 0, B > 0), beta(A, B)),
+    gamma_sample(A, X),
+    gamma_sample(B, Y),
+    V is X / (X + Y).
+ddc_sample(D, _) :-
+    throw(error(domain_error(ddc_distribution, D), _)).
+
+%!  ddc_density(+Distribution, +Value, -Density) is det.
+%   Probability (discrete) or probability density (continuous) of Value; 0 outside the support.
+ddc_density(val(V), X, P) :- !, ( X =@= V -> P = 1.0 ; P = 0.0 ).
+ddc_density(finite(Pairs), X, P) :- !,
+    finite_total(Pairs, Total),
+    aggregate_all(sum(Pi), (member(Pi:Vi, Pairs), Vi =@= X), Sum),
+    P is Sum / Total.
+ddc_density(uniform(Values), X, P) :- !,
+    length(Values, N),
+    aggregate_all(count, (member(Vi, Values), Vi =@= X), K),
+    P is K / N.
+ddc_density(gaussian(Mean, Var), X, P) :- number(Mean), !,
+    must(Var > 0, gaussian(Mean, Var)),
+    P is exp(-((X - Mean)**2) / (2 * Var)) / sqrt(2 * pi * Var).
+ddc_density(gaussian(Mean, Cov), X, P) :- is_list(Mean), !,
+    cholesky_of(Mean, Cov, L),
+    maplist([Xi, Mi, D]>>(D is Xi - Mi), X, Mean, Diff),
+    forward_solve(L, Diff, Y),
+    foldl([Yi, S0, S]>>(S is S0 + Yi * Yi), Y, 0.0, Quad),
+    diagonal(L, Diag),
+    foldl([Li, S0, S]>>(S is S0 * Li), Diag, 1.0, SqrtDet),
+    length(Mean, N),
+    P is exp(-Quad / 2) / ((2 * pi) ** (N / 2) * SqrtDet).
+ddc_density(indepGaussians(Parts), X, P) :- !,
+    split_values(Parts, X, Values),
+    foldl([(M, C), Xi, P0, P1]>>(ddc_density(gaussian(M, C), Xi, Pi), P1 is P0 * Pi),
+          Parts, Values, 1.0, P).
+ddc_density(beta(A, B), X, P) :- !,
+    (   X > 0, X < 1
+    ->  P is exp((A - 1) * log(X) + (B - 1) * log(1 - X)
+                 + lgamma(A + B) - lgamma(A) - lgamma(B))
+    ;   P = 0.0
+    ).
+ddc_density(D, _, _) :-
+    throw(error(domain_error(ddc_distribution, D), _)).
+
+must(Goal, D) :- ( call(Goal) -> true ; throw(error(domain_error(ddc_distribution, D), _)) ).
+
+finite_total(Pairs, Total) :-
+    must(is_list(Pairs), finite(Pairs)),
+    foldl([E, S0, S]>>(must((nonvar(E), E = Pi:_, number(Pi), Pi >= 0), finite(Pairs)),
+                       S is S0 + Pi),
+          Pairs, 0.0, Total),
+    must(Total > 0, finite(Pairs)).
+
+pick([P:V|Rest], U, X) :-
+    (   ( U < P ; Rest == [] ) -> X = V
+    ;   U1 is U - P, pick(Rest, U1, X)
+    ).
+
+% Box-Muller.
+standard_normal(Z) :-
+    U1 is max(random_float, 1.0e-300),
+    U2 is random_float,
+    Z is sqrt(-2 * log(U1)) * cos(2 * pi * U2).
+
+% Marsaglia and Tsang's method; shape < 1 through the boost U^(1/shape).
+gamma_sample(Shape, X) :-
+    (   Shape < 1
+    ->  Shape1 is Shape + 1,
+        gamma_sample(Shape1, Y),
+        U is max(random_float, 1.0e-300),
+        X is Y * U ** (1 / Shape)
+    ;   D is Shape - 1 / 3,
+        C is 1 / sqrt(9 * D),
+        gamma_loop(D, C, X)
+    ).
+gamma_loop(D, C, X) :-
+    standard_normal(Z),
+    V0 is 1 + C * Z,
+    U is max(random_float, 1.0e-300),
+    (   V0 > 0,
+        V is V0 ** 3,
+        log(U) < 0.5 * Z * Z + D - D * V + D * log(V)
+    ->  X is D * V
+    ;   gamma_loop(D, C, X)
+    ).
+
+% The lower Cholesky factor of a covariance flattened row by row (n x n for n means).
+cholesky_of(Mean, Cov, L) :-
+    length(Mean, N),
+    must((is_list(Cov), length(Cov, NN), NN =:= N * N), gaussian(Mean, Cov)),
+    rows(Cov, N, Rows),
+    (   cholesky(Rows, N, L) -> true ; throw(error(domain_error(ddc_distribution, gaussian(Mean, Cov)), _)) ).
+
+rows([], _, []) :- !.
+rows(Flat, N, [Row|Rows]) :- length(Row, N), append(Row, Rest, Flat), rows(Rest, N, Rows).
+
+% L as a list of rows, row i holding L[i][0..i].
+cholesky(A, N, L) :- cholesky_rows(0, N, A, [], L).
+cholesky_rows(I, N, _, Acc, L) :- I =:= N, !, reverse(Acc, L).
+cholesky_rows(I, N, A, Acc, L) :-
+    nth0(I, A, ARow),
+    reverse(Acc, Done),
+    row_entries(0, I, ARow, Done, [], Row),
+    I1 is I + 1,
+    cholesky_rows(I1, N, A, [Row|Acc], L).
+row_entries(J, I, _ARow, _Done, Acc, Row) :-
+    J > I, !, reverse(Acc, Row).
+row_entries(J, I, ARow, Done, Acc, Row) :-
+    nth0(J, ARow, Aij),
+    reverse(Acc, Partial),
+    (   J =:= I
+    ->  foldl([X, S0, S]>>(S is S0 + X * X), Partial, 0.0, S),
+        D is Aij - S, D > 0,
+        V is sqrt(D)
+    ;   nth0(J, Done, LRow),
+        dot_prefix(Partial, LRow, S),
+        last(LRow, Ljj),
+        V is (Aij - S) / Ljj
+    ),
+    J1 is J + 1,
+    row_entries(J1, I, ARow, Done, [V|Acc], Row).
+
+dot_prefix([], _, 0.0).
+dot_prefix([X|Xs], [Y|Ys], S) :- dot_prefix(Xs, Ys, S0), S is S0 + X * Y.
+
+lower_times(L, Z, Y) :- maplist([Row, Yi]>>dot_prefix(Row, Z, Yi), L, Y).
+
+forward_solve(L, B, Y) :- forward_solve(L, B, [], Y).
+forward_solve([], [], Acc, Y) :- reverse(Acc, Y).
+forward_solve([Row|Rows], [Bi|Bs], Acc, Y) :-
+    reverse(Acc, Known),
+    dot_prefix(Known, Row, S),
+    last(Row, Lii),
+    Yi is (Bi - S) / Lii,
+    forward_solve(Rows, Bs, [Yi|Acc], Y).
+
+diagonal(L, D) :- maplist(last, L, D).
+
+flatten_values(Xs, V) :- foldl([X, A0, A]>>(is_list(X) -> append(A0, X, A) ; append(A0, [X], A)), Xs, [], V).
+
+% The value list of indepGaussians cut into the parts' dimensions.
+split_values([], [], []).
+split_values([(M, _)|Parts], X, [Xi|Rest]) :-
+    (   is_list(M)
+    ->  length(M, K), length(Xi, K), append(Xi, Tail, X)
+    ;   X = [Xi|Tail]
+    ),
+    split_values(Parts, Tail, Rest).
