@@ -164,7 +164,11 @@ anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_model.p
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_distributions.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
                      anchorlab::reasoning::detail kDdcDistributionsText)
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_filter.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
+                     anchorlab::reasoning::detail kDdcFilterText)
 add_library(anchorlab_reasoning STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp

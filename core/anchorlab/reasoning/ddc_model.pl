@@ -2,7 +2,8 @@
 % particle filter family writes them (README "Reasoning"). ddc_load_model/3 reads a model file
 % into clauses the particle filter evaluates; plain Prolog in the file goes into the model's own
 % module. Compiled into anchorlab (reasoning/prolog_engine.cpp loads it after the bootstrap).
-:- module(ddc_model, [ddc_load_model/3, ddc_clause/6, ddc_builtin/2, ddc_distribution/1]).
+:- module(ddc_model, [ddc_load_model/3, ddc_clause/6, ddc_builtin/2, ddc_distribution/1,
+                      op(700, xfx, ~), op(700, xfx, ~=), op(1100, xfx, <-)]).
 
 % H:t+1 ~ D <- Body  (also written := in older dcpf models), H ~ D := Body, H := Body.
 % ':' binds tighter than '~' and '~=' (SWI-Prolog has ':' at 600), which bind tighter than

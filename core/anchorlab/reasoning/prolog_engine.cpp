@@ -10,6 +10,7 @@ namespace detail {
 extern const char kPrologBootstrapText[];
 extern const char kDdcModelText[];
 extern const char kDdcDistributionsText[];
+extern const char kDdcFilterText[];
 }  // namespace detail
 
 namespace {
@@ -68,6 +69,10 @@ PrologEngine::PrologEngine() {
                     "close(S))",
                     detail::kDdcDistributionsText)) {
     throw std::runtime_error("embedded Prolog: the DDC distributions did not load");
+  }
+  if (!callWithText("T-(open_string(T, S), load_files(ddc_filter, [stream(S)]), close(S))",
+                    detail::kDdcFilterText)) {
+    throw std::runtime_error("embedded Prolog: the DDC particle filter did not load");
   }
 }
 
