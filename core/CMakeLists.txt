@@ -172,6 +172,7 @@ add_library(anchorlab_reasoning STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
-  anchorlab/reasoning/prolog_engine.cpp)
+  anchorlab/reasoning/prolog_engine.cpp
+  anchorlab/reasoning/ddc_filter.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
                       anchorlab_warnings)

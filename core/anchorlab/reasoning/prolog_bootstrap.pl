@@ -35,7 +35,7 @@ record_exception(E) :-
     assertz(collected(Text)).
 
 %!  anchorlab_solutions(+GoalText, +Limit, -Rows, -Error) is det.
-%   Rows: up to Limit solutions of GoalText, each a list Name-ValueText over its named
+%   Rows: up to Limit solutions of GoalText, each a list Name-ValueText over its named, bound
 %   variables (values written quoted). Error: "" or the one-line message of an exception.
 anchorlab_solutions(GoalText, Limit, Rows, Error) :-
     catch(( term_string(Goal, GoalText, [variable_names(Names)]),
@@ -45,8 +45,14 @@ anchorlab_solutions(GoalText, Limit, Rows, Error) :-
           E,
           ( Rows = [], exception_text(E, Error) )).
 
+% Variables left unbound, and those named _Like this (Prolog's "don't care"), say nothing.
 row(Names, Row) :-
-    findall(Name-Text, (member(Name=Value, Names), term_string(Value, Text, [quoted(true)])), Row).
+    findall(Name-Text,
+            ( member(Name=Value, Names),
+              nonvar(Value),
+              \+ sub_atom(Name, 0, _, _, '_'),
+              term_string(Value, Text, [quoted(true)]) ),
+            Row).
 
 % SWI-Prolog's own wording of an exception, on one line.
 exception_text(E, Text) :-

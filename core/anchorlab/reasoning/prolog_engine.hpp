@@ -8,8 +8,9 @@
 
 namespace anchorlab::reasoning {
 
-/// One solution of a goal: each named variable with its value written as Prolog text
-/// (quoted, e.g. `'cup-2'`), in the order the variables appear in the goal.
+/// One solution of a goal: each named variable the solution binds, with its value written as
+/// Prolog text (quoted, e.g. `'cup-2'`), in the order the variables appear in the goal.
+/// Variables left unbound and those named `_Like` this are left out.
 using Bindings = std::vector<std::pair<std::string, std::string>>;
 
 /// The process's embedded SWI-Prolog (Debian's libswipl), the runtime of the DDC reasoner, with

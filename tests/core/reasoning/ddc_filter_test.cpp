@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/reasoning/ddc_filter.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
 namespace anchorlab::reasoning {
@@ -89,6 +91,61 @@ observation(seen_on(X, Y)):t+1 ~ finite([0.3:yes, 0.7:no]) <- on_top_of(X, Y):t+
       "(A = [_-P] -> true ; P = 0)",
       "P");
   EXPECT_NEAR(std::stod(answer), 0.8 / 1.1, 0.03);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace anchorlab::reasoning
+
+namespace anchorlab::reasoning {
+namespace {
+
+TEST(DdcFilterClassTest, StepsAndQueriesThroughTheCppInterface) {
+  const std::string path = writeModel("class.pl", R"(container(cup_a).
+container(cup_b).
+under(block, C):t+1 ~ val(true) <- under(block, C):t ~= true.
+hider:t+1 ~ uniform([cup_a, cup_b]) <- \+ hider:t ~= _.
+hider:t+1 ~ val(C) <- hider:t ~= C.
+under(block, C):t+1 ~ val(true) <- hider:t+1 ~= C.
+observation(lifted(C)):t+1 ~ finite([0.95:empty, 0.05:block]) <- container(C), \+ hider:t+1 ~= C.
+observation(lifted(C)):t+1 ~ finite([0.05:empty, 0.95:block]) <- hider:t+1 ~= C.
+)");
+  DdcFilter filter(path, {2000, 5, 0.5});
+  filter.step({});
+  std::vector<QueryAnswer> answers = filter.query("under(block, C)");
+  ASSERT_EQ(answers.size(), 2u);
+  EXPECT_NEAR(answers[0].probability + answers[1].probability, 1.0, 1e-9);
+  EXPECT_NEAR(answers[0].probability, 0.5, 0.05);
+  // Lifting cup_a and finding it empty moves the belief to cup_b: 0.95 / (0.95 + 0.05).
+  filter.step({"observation(lifted(cup_a)) ~= empty"});
+  answers = filter.query("under(block, C)");
+  ASSERT_FALSE(answers.empty());
+  EXPECT_EQ(answers[0].instance, "under(block,cup_b)");
+  EXPECT_NEAR(answers[0].probability, 0.95, 0.02);
+  EXPECT_EQ(filter.steps(), 2u);
+  EXPECT_GT(filter.effectiveSampleSize(), 0.0);
+  EXPECT_LE(filter.effectiveSampleSize(), 2000.0 + 1e-6);
+  fs::remove(path);
+}
+
+TEST(DdcFilterClassTest, AModelThatDoesNotLoadIsAnInputErrorWithItsLine) {
+  const std::string path = writeModel("broken.pl", "a ~ val(1).\nb ~ poisson(2).\n");
+  try {
+    DdcFilter filter(path, {});
+    FAIL() << "a broken model loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: unknown distribution poisson/1"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(DdcFilter("/no/such/model.pl", {}), InputError);
+  fs::remove(path);
+}
+
+TEST(DdcFilterClassTest, AnErrorInsideTheModelAtRunTimeIsAMessage) {
+  const std::string path = writeModel("raises.pl", "x:t+1 ~ gaussian(M, 1) <- M is 1 / 0.\n");
+  DdcFilter filter(path, {100, 1, 0.5});
+  EXPECT_THROW(filter.step({}), std::runtime_error);
   fs::remove(path);
 }
 

@@ -1,0 +1,89 @@
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/reasoning/ddc_filter.hpp>
+#include <anchorlab/reasoning/prolog_engine.hpp>
+
+namespace anchorlab::reasoning {
+namespace {
+
+// A Prolog atom for `text`, quoted.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'' || c == '\\') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "'";
+}
+
+std::string valueOf(const Bindings& row, const std::string& name) {
+  for (const auto& [variable, value] : row) {
+    if (variable == name) {
+      return value;
+    }
+  }
+  throw std::runtime_error("DDC filter: no binding for " + name);
+}
+
+}  // namespace
+
+DdcFilter::DdcFilter(const std::string& model_path, Params params) : params_(params) {
+  if (params_.particles == 0) {
+    throw InputError("DDC filter: the particle count must be at least 1");
+  }
+  static std::atomic<int> next_model{0};
+  model_ = "ddc_model_" + std::to_string(next_model++);
+  PrologEngine& prolog = PrologEngine::instance();
+  const std::vector<Bindings> rows =
+      prolog.solutions("ddc_model:ddc_load_model(" + quoted(model_path) + ", " + model_ +
+                       ", P), atomic_list_concat(P, '; ', Text)");
+  const std::string problems = rows.empty() ? "" : valueOf(rows.front(), "Text");
+  // Text comes back quoted; an empty list joins to ''.
+  if (problems != "''") {
+    throw InputError(problems.size() >= 2 ? problems.substr(1, problems.size() - 2) : problems);
+  }
+  prolog.solutions("ddc_filter:ddc_init(" + model_ + ", " + std::to_string(params_.particles) +
+                   ", " + std::to_string(params_.seed) + ")");
+}
+
+void DdcFilter::step(const std::vector<std::string>& evidence) {
+  std::string list = "[";
+  for (const std::string& item : evidence) {
+    list += (list.size() > 1 ? ", " : "") + item;
+  }
+  list += "]";
+  PrologEngine::instance().solutions("ddc_filter:ddc_step(" + model_ + ", " + list +
+                                     ", [resample_below(" + std::to_string(params_.resample_below) +
+                                     ")])");
+  ++steps_;
+}
+
+std::vector<QueryAnswer> DdcFilter::query(const std::string& goal) const {
+  const std::vector<Bindings> rows =
+      PrologEngine::instance().solutions("ddc_filter:ddc_query(" + model_ + ", (" + goal +
+                                         "), A), member(G-P, A), term_string(G, Instance)");
+  std::vector<QueryAnswer> answers;
+  for (const Bindings& row : rows) {
+    std::string instance = valueOf(row, "Instance");
+    if (instance.size() >= 2 && instance.front() == '"') {
+      instance = instance.substr(1, instance.size() - 2);
+    }
+    answers.push_back({instance, std::stod(valueOf(row, "P"))});
+  }
+  std::stable_sort(answers.begin(), answers.end(),
+                   [](const auto& a, const auto& b) { return a.probability > b.probability; });
+  return answers;
+}
+
+double DdcFilter::effectiveSampleSize() const {
+  const std::vector<Bindings> rows =
+      PrologEngine::instance().solutions("ddc_filter:ddc_ess(" + model_ + ", E)");
+  return std::stod(valueOf(rows.at(0), "E"));
+}
+
+}  // namespace anchorlab::reasoning

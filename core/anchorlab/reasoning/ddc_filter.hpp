@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace anchorlab::reasoning {
+
+/// One answer of a query: an instance of the goal (Prolog text) and the probability mass of
+/// the particles where it holds.
+struct QueryAnswer {
+  std::string instance;
+  double probability = 0.0;
+};
+
+/// A DDC particle filter over one model file, run by the embedded SWI-Prolog
+/// (reasoning/ddc_filter.pl). Not thread-safe per instance; instances share the one Prolog
+/// runtime, each under a model name of its own.
+class DdcFilter {
+ public:
+  struct Params {
+    /// Particles of the filter.
+    std::size_t particles = 1000;
+    /// Seeds the sampling; the same seed, model and evidence give the same beliefs.
+    std::uint64_t seed = 1;
+    /// Resample (systematically) when the effective sample size falls under this fraction of
+    /// the particle count.
+    double resample_below = 0.5;
+  };
+
+  /// Loads the model at `model_path`. Throws InputError naming every problem with its file
+  /// and line (a syntax error, an unknown distribution, a missing file).
+  DdcFilter(const std::string& model_path, Params params);
+
+  /// One time step with `evidence`, each `observation(Term) ~= Value` as Prolog text. Throws
+  /// std::runtime_error with the model's error when a clause raises one.
+  void step(const std::vector<std::string>& evidence);
+
+  /// Every instance of `goal` (e.g. "under(block, C)" or "pos(cup) ~= P") true in the current
+  /// belief, with its probability, most probable first.
+  std::vector<QueryAnswer> query(const std::string& goal) const;
+
+  /// 1 / Σ w² over the normalised particle weights.
+  double effectiveSampleSize() const;
+  std::size_t particleCount() const { return params_.particles; }
+  /// Steps taken since construction.
+  std::size_t steps() const { return steps_; }
+
+ private:
+  std::string model_;
+  Params params_;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace anchorlab::reasoning
