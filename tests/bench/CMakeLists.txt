@@ -20,3 +20,8 @@ target_link_libraries(anchorlab_pcd_sequence_bench PRIVATE anchorlab_cloud bench
 add_executable(anchorlab_perception_bench perception_bench.cpp)
 target_link_libraries(anchorlab_perception_bench PRIVATE anchorlab_cloud benchmark::benchmark
                       anchorlab_warnings)
+
+# DDC particle filter step time against particles and tracked objects (issue 5).
+add_executable(anchorlab_ddc_bench ddc_bench.cpp)
+target_link_libraries(anchorlab_ddc_bench PRIVATE anchorlab_reasoning benchmark::benchmark
+                      anchorlab_warnings)
