@@ -37,9 +37,9 @@ ddc_sample(gaussian(Mean, Var), V) :- number(Mean), !,
     V is Mean + sqrt(Var) * Z.
 ddc_sample(gaussian(Mean, Cov), V) :- is_list(Mean), !,
     cholesky_of(Mean, Cov, L),
-    maplist([_, Z]>>standard_normal(Z), Mean, Zs),
+    normals(Mean, Zs),
     lower_times(L, Zs, LZ),
-    maplist([M, D, X]>>(X is M + D), Mean, LZ, V).
+    add_lists(Mean, LZ, V).
 ddc_sample(indepGaussians(Parts), V) :- !,
     must(is_list(Parts), indepGaussians(Parts)),
     maplist([(M, C), X]>>ddc_sample(gaussian(M, C), X), Parts, Xs),
@@ -68,11 +68,11 @@ ddc_density(gaussian(Mean, Var), X, P) :- number(Mean), !,
     P is exp(-((X - Mean)**2) / (2 * Var)) / sqrt(2 * pi * Var).
 ddc_density(gaussian(Mean, Cov), X, P) :- is_list(Mean), !,
     cholesky_of(Mean, Cov, L),
-    maplist([Xi, Mi, D]>>(D is Xi - Mi), X, Mean, Diff),
+    subtract_lists(X, Mean, Diff),
     forward_solve(L, Diff, Y),
-    foldl([Yi, S0, S]>>(S is S0 + Yi * Yi), Y, 0.0, Quad),
+    dot_prefix(Y, Y, Quad),
     diagonal(L, Diag),
-    foldl([Li, S0, S]>>(S is S0 * Li), Diag, 1.0, SqrtDet),
+    product(Diag, 1.0, SqrtDet),
     length(Mean, N),
     P is exp(-Quad / 2) / ((2 * pi) ** (N / 2) * SqrtDet).
 ddc_density(indepGaussians(Parts), X, P) :- !,
@@ -131,7 +131,22 @@ gamma_loop(D, C, X) :-
     ).
 
 % The lower Cholesky factor of a covariance flattened row by row (n x n for n means).
+% Models draw from a handful of covariances thousands of times a step: each factor is computed
+% once and kept, keyed by the covariance's hash.
+:- dynamic cached_cholesky/3.
 cholesky_of(Mean, Cov, L) :-
+    ground(Cov),
+    term_hash(Cov, Hash),
+    cached_cholesky(Hash, Cov0, L0),
+    Cov0 == Cov, !,
+    length(Mean, N),
+    length(L0, N),
+    L = L0.
+cholesky_of(Mean, Cov, L) :-
+    cholesky_factor(Mean, Cov, L),
+    (   ground(Cov) -> term_hash(Cov, Hash), assertz(cached_cholesky(Hash, Cov, L)) ; true ).
+
+cholesky_factor(Mean, Cov, L) :-
     length(Mean, N),
     must((is_list(Cov), length(Cov, NN), NN =:= N * N), gaussian(Mean, Cov)),
     rows(Cov, N, Rows),
@@ -169,7 +184,22 @@ row_entries(J, I, ARow, Done, Acc, Row) :-
 dot_prefix([], _, 0.0).
 dot_prefix([X|Xs], [Y|Ys], S) :- dot_prefix(Xs, Ys, S0), S is S0 + X * Y.
 
-lower_times(L, Z, Y) :- maplist([Row, Yi]>>dot_prefix(Row, Z, Yi), L, Y).
+% Named helpers, not lambdas, on the sampling path: an autoloaded lambda copies its term on
+% every call, which was a third of a filter step.
+lower_times([], _, []).
+lower_times([Row|Rows], Z, [Y|Ys]) :- dot_prefix(Row, Z, Y), lower_times(Rows, Z, Ys).
+
+normals([], []).
+normals([_|Xs], [Z|Zs]) :- standard_normal(Z), normals(Xs, Zs).
+
+add_lists([], [], []).
+add_lists([A|As], [B|Bs], [C|Cs]) :- C is A + B, add_lists(As, Bs, Cs).
+
+subtract_lists([], [], []).
+subtract_lists([A|As], [B|Bs], [C|Cs]) :- C is A - B, subtract_lists(As, Bs, Cs).
+
+product([], P, P).
+product([X|Xs], P0, P) :- P1 is P0 * X, product(Xs, P1, P).
 
 forward_solve(L, B, Y) :- forward_solve(L, B, [], Y).
 forward_solve([], [], Acc, Y) :- reverse(Acc, Y).
