@@ -36,7 +36,7 @@ ddc_particles(Model, Out) :-
 %!  ddc_ess(+Model, -ESS) is det.
 ddc_ess(Model, ESS) :-
     nb_getval(Model, filter(Ps, _)),
-    foldl([W-_, A0, A]>>(A is A0 + W * W), Ps, 0.0, S),
+    sum_squared_weights(Ps, 0.0, S),
     ESS is 1 / S.
 
 %!  ddc_step(+Model, +Evidence, +Options) is det.
@@ -48,7 +48,7 @@ ddc_step(Model, Evidence, Options) :-
     maplist(step_particle(Model, Evidence), Ps, Weighted),
     normalise(Weighted, Normal),
     length(Normal, N),
-    foldl([W-_, A0, A]>>(A is A0 + W * W), Normal, 0.0, Sq),
+    sum_squared_weights(Normal, 0.0, Sq),
     ESS is 1 / Sq,
     (   ESS < Fraction * N
     ->  systematic_resample(Normal, Next)
@@ -64,9 +64,9 @@ option_value(Options, Option, Default) :-
 step_particle(Model, Evidence, W-Now, W1-Next) :-
     % Static variables keep their values; the evidence is given at t+1.
     assoc_to_list(Now, NowList),
-    include([K-_]>>(K = static(_)), NowList, Statics),
+    statics(NowList, Statics),
     list_to_assoc(Statics, Kept),
-    foldl([(observation(O) ~= V), A0, A]>>put_assoc(observation(O), A0, V, A), Evidence, Kept, Given),
+    give_evidence(Evidence, Kept, Given),
     nb_setval(ddc_context, context(Model, Now, Given)),
     forall(ddc_clause(Model, Kind, Head, _, _, _),
            ( memberchk(Kind, [transition, transition_det]), Head \= observation(_)
@@ -78,8 +78,37 @@ step_particle(Model, Evidence, W-Now, W1-Next) :-
 
 remove_observations(A0, A) :-
     assoc_to_list(A0, L0),
-    exclude([K-_]>>(K = observation(_)), L0, L),
+    without_observations(L0, L),
     list_to_assoc(L, A).
+
+% Named helpers, not lambdas, on the per-particle path: an autoloaded lambda copies its term
+% on every call.
+statics([], []).
+statics([K-V|Rest], Out) :-
+    ( K = static(_) -> Out = [K-V|Out1] ; Out = Out1 ),
+    statics(Rest, Out1).
+
+without_observations([], []).
+without_observations([K-V|Rest], Out) :-
+    ( K = observation(_) -> Out = Out1 ; Out = [K-V|Out1] ),
+    without_observations(Rest, Out1).
+
+give_evidence([], A, A).
+give_evidence([(observation(O) ~= V)|Rest], A0, A) :-
+    put_assoc(observation(O), A0, V, A1),
+    give_evidence(Rest, A1, A).
+
+sum_weights([], S, S).
+sum_weights([W-_|Rest], S0, S) :- S1 is S0 + W, sum_weights(Rest, S1, S).
+
+sum_squared_weights([], S, S).
+sum_squared_weights([W-_|Rest], S0, S) :- S1 is S0 + W * W, sum_squared_weights(Rest, S1, S).
+
+scale_weights([], _, []).
+scale_weights([W-S|Rest], Total, [W1-S|Out]) :- W1 is W / Total, scale_weights(Rest, Total, Out).
+
+set_weights([], _, []).
+set_weights([_-S|Rest], W, [W-S|Out]) :- set_weights(Rest, W, Out).
 
 likelihood(Model, (observation(O) ~= V), W0, W) :-
     (   clause_for(Model, observation(O), Dist, Body), holds(Model, Body)
@@ -162,11 +191,11 @@ static_value(M, X, V) :-
     ).
 
 normalise(Ps, Normal) :-
-    foldl([W-_, A0, A]>>(A is A0 + W), Ps, 0.0, Total),
+    sum_weights(Ps, 0.0, Total),
     (   Total > 0
-    ->  maplist([W-S, W1-S]>>(W1 is W / Total), Ps, Normal)
+    ->  scale_weights(Ps, Total, Normal)
     ;   length(Ps, N), W1 is 1 / N,  % every particle impossible: start again from the prior
-        maplist([_-S, W1-S]>>true, Ps, Normal)
+        set_weights(Ps, W1, Normal)
     ).
 
 % One uniform offset, N equally spaced pointers into the cumulative weights.
