@@ -1,10 +1,8 @@
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
-#include <unistd.h>
 
 #include <anchorlab/anchoring/knn_matcher.hpp>
 #include <anchorlab/anchoring/matcher_io.hpp>
@@ -13,6 +11,7 @@
 #include <anchorlab/anchoring/svm_matcher.hpp>
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/model_file.hpp>
 
 namespace anchorlab::anchoring {
 namespace {
@@ -221,29 +220,11 @@ LoadedMatcher loadMatcherFromText(const std::string& model_text, const std::stri
 
 void saveMatcher(const LearnedMatcher& matcher, const MatcherMetadata& metadata,
                  const std::string& path) {
-  namespace fs = std::filesystem;
-  // OpenCV picks the format from the extension, so the temporary keeps it.
-  const fs::path target(path);
-  const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".tmp" +
-                                                     std::to_string(static_cast<long>(::getpid())) +
-                                                     target.extension().string());
-  try {
-    matcher.model()->save(temporary.string());
-  } catch (const cv::Exception& e) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw InputError(path + ": cannot write model (" + e.err + ")");
-  }
   MatcherMetadata sidecar = metadata;
   sidecar.kind = matcher.kind();
   sidecar.feature_set = matcher.featureSet();
-  writeFileAtomically(sidecarPath(path), metadataToJson(sidecar).dump(2) + "\n");
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw InputError(path + ": cannot write model (" + error.message() + ")");
-  }
+  saveModelWithSidecar(matcher.model(), path, sidecarPath(path),
+                       metadataToJson(sidecar).dump(2) + "\n");
 }
 
 }  // namespace anchorlab::anchoring

@@ -1,15 +1,13 @@
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
-#include <unistd.h>
 
 #include <anchorlab/classification/classifier_io.hpp>
 #include <anchorlab/classification/segment_features.hpp>
-#include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/model_file.hpp>
 
 namespace anchorlab::classification {
 namespace {
@@ -149,36 +147,12 @@ LoadedClassifier loadFeatureClassifierFromText(const std::string& model_text,
 
 void saveFeatureClassifier(const FeatureClassifier& classifier, const ClassifierMetadata& metadata,
                            const std::string& path) {
-  namespace fs = std::filesystem;
-  // OpenCV picks the format from the extension, so the temporary keeps it.
-  const fs::path target(path);
-  const fs::path temporary = target.parent_path() / ("." + target.stem().string() + ".tmp" +
-                                                     std::to_string(static_cast<long>(::getpid())) +
-                                                     target.extension().string());
-  try {
-    classifier.model()->save(temporary.string());
-  } catch (const cv::Exception& e) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw InputError(path + ": cannot write model (" + e.err + ")");
-  }
   ClassifierMetadata sidecar = metadata;
   sidecar.labels = classifier.labels();
   sidecar.feature_layout_version = kFeatureLayoutVersion;
   sidecar.feature_count = kFeatureCount;
-  try {
-    writeFileAtomically(classifierSidecarPath(path), metadataToJson(sidecar).dump(2) + "\n");
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw InputError(path + ": cannot write model (" + error.message() + ")");
-  }
+  saveModelWithSidecar(classifier.model(), path, classifierSidecarPath(path),
+                       metadataToJson(sidecar).dump(2) + "\n");
 }
 
 }  // namespace anchorlab::classification
