@@ -22,6 +22,20 @@ config::Config configFrom(const QCommandLineParser& parser) {
              : config::Config::defaults();
 }
 
+std::vector<sim::Scenario> scenariosFrom(const QStringList& values) {
+  std::vector<sim::Scenario> scenarios;
+  for (const QString& name : values) {
+    if (name == "all") {
+      for (const std::string& builtin : sim::builtinScenarioNames()) {
+        scenarios.push_back(sim::builtinScenario(builtin));
+      }
+    } else {
+      scenarios.push_back(sim::resolveScenario(name.toStdString()));
+    }
+  }
+  return scenarios;
+}
+
 void addCommonOptions(QCommandLineParser& parser) {
   parser.addOption(
       {"config", "YAML file laid over the defaults (resources/config/anchorlab.yaml).", "FILE"});

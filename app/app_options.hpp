@@ -9,6 +9,7 @@
 #include <anchorlab/anchoring/matcher.hpp>
 #include <anchorlab/config/stage_params.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/sim/scenario.hpp>
 
 namespace anchorlab::app {
 
@@ -25,6 +26,10 @@ struct CommonInputs {
 /// The defaults with the --config file of `parser` laid over them, when one is given.
 /// Throws InputError naming the file or key.
 config::Config configFrom(const QCommandLineParser& parser);
+
+/// The scenarios `values` name: a shipped one by name, a scenario file, or "all" (every shipped
+/// scenario). Throws InputError for one that does not resolve.
+std::vector<sim::Scenario> scenariosFrom(const QStringList& values);
 
 /// Adds --config, --scenario, --seed, --percepts, --sequence, --perception and --matcher to
 /// `parser`.

@@ -13,7 +13,6 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/config/stage_params.hpp>
 #include <anchorlab/perception/segmentation_quality.hpp>
-#include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "app_options.hpp"
@@ -33,21 +32,19 @@ std::unique_ptr<perception::Segmenter> makeSegmenter(const std::string& kind,
     return std::make_unique<cloud::OrganizedSegmenter>(params.segmentation);
   }
   if (kind == "naive") {
-    cloud::NaiveSegmenter::Params naive;
-    naive.workspace = params.segmentation.workspace;
-    naive.plane_distance_m = params.segmentation.plane_distance_threshold_m;
-    naive.cluster_tolerance_m = params.segmentation.cluster_tolerance_m;
-    return std::make_unique<cloud::NaiveSegmenter>(naive);
+    return std::make_unique<cloud::NaiveSegmenter>(
+        cloud::NaiveSegmenter::Params::like(params.segmentation));
   }
   throw InputError("--segmenter: expected organized or naive, got '" + kind + "'");
 }
 
-ScenarioScore scoreScenario(const std::string& name, const perception::Segmenter& segmenter,
+ScenarioScore scoreScenario(const sim::Scenario& scenario, const perception::Segmenter& segmenter,
                             std::optional<std::uint64_t> seed, std::size_t every,
                             const perception::QualityParams& quality) {
-  sim::ScenarioFrameSource source(sim::resolveScenario(name), seed);
+  const sim::ScenarioFrameSource source(scenario, seed);
   ScenarioScore score;
-  score.name = name;
+  // A shipped scenario by its name, a file by its path.
+  score.name = scenario.source.rfind("builtin:", 0) == 0 ? scenario.name : scenario.source;
   sensing::RgbdFrame frame;
   for (std::size_t i = 0; i < source.frameCount(); i += every) {
     source.renderFrame(i, frame);
@@ -131,17 +128,8 @@ int evalPerceptionCommand(const QStringList& arguments) {
         throw InputError("--seed: expected a whole number ≥ 0");
       }
     }
-    std::vector<std::string> names;
-    const QStringList requested =
-        parser.isSet("scenario") ? parser.values("scenario") : QStringList{"all"};
-    for (const QString& value : requested) {
-      if (value == "all") {
-        const auto& all = sim::builtinScenarioNames();
-        names.insert(names.end(), all.begin(), all.end());
-      } else {
-        names.push_back(value.toStdString());
-      }
-    }
+    const std::vector<sim::Scenario> scenarios =
+        scenariosFrom(parser.isSet("scenario") ? parser.values("scenario") : QStringList{"all"});
     const std::unique_ptr<perception::Segmenter> segmenter =
         makeSegmenter(parser.value("segmenter").toStdString(), params);
     std::printf("segmenter: %s\n", segmenter->name().c_str());
@@ -150,9 +138,9 @@ int evalPerceptionCommand(const QStringList& arguments) {
     ScenarioScore total;
     total.name = "all";
     nlohmann::json rows = nlohmann::json::array();
-    for (const std::string& name : names) {
+    for (const sim::Scenario& scenario : scenarios) {
       const ScenarioScore score =
-          scoreScenario(name, *segmenter, seed, static_cast<std::size_t>(every), {});
+          scoreScenario(scenario, *segmenter, seed, static_cast<std::size_t>(every), {});
       printRow(score);
       rows.push_back(toJson(score));
       total.quality += score.quality;

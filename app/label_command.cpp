@@ -10,7 +10,6 @@
 #include <anchorlab/learning/oracle_labeller.hpp>
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/scenario_source.hpp>
-#include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
 #include "app_options.hpp"
@@ -66,16 +65,7 @@ int labelCommand(const QStringList& arguments) {
       }
     }
     const config::StageParams params = config::readStageParams(configFrom(parser));
-    std::vector<sim::Scenario> scenarios;
-    for (const QString& name : parser.values("scenario")) {
-      if (name == "all") {
-        for (const std::string& builtin : sim::builtinScenarioNames()) {
-          scenarios.push_back(sim::builtinScenario(builtin));
-        }
-      } else {
-        scenarios.push_back(sim::resolveScenario(name.toStdString()));
-      }
-    }
+    std::vector<sim::Scenario> scenarios = scenariosFrom(parser.values("scenario"));
     // The candidates the view would show are ranked by the matcher in use.
     const std::shared_ptr<const anchoring::Matcher> matcher = pipeline::chooseMatcher(
         parser.isSet("matcher") ? parser.value("matcher").toStdString() : params.matcher_choice,

@@ -20,7 +20,6 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
 #include <anchorlab/config/stage_params.hpp>
-#include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
 #include "app_options.hpp"
@@ -182,16 +181,7 @@ int trainClassifierCommand(const QStringList& arguments) {
     }
 
     // Every input is read before anything is trained or written.
-    std::vector<sim::Scenario> scenarios;
-    for (const QString& name : parser.values("scenario")) {
-      if (name == "all") {
-        for (const std::string& builtin : sim::builtinScenarioNames()) {
-          scenarios.push_back(sim::builtinScenario(builtin));
-        }
-      } else {
-        scenarios.push_back(sim::resolveScenario(name.toStdString()));
-      }
-    }
+    std::vector<sim::Scenario> scenarios = scenariosFrom(parser.values("scenario"));
     std::vector<LabelledSegment> segments;
     std::string sources;
     for (const QString& directory : parser.values("segments")) {

@@ -53,10 +53,8 @@ perception:
     plane_decimation: 2
     # Objects: clusters of at least this many points...
     cluster_min_points: 150
-    # ...whose neighbouring points are closer than this (metres)...
+    # ...whose neighbouring points are closer than this (metres).
     cluster_tolerance_m: 0.015
-    # ...and of which less than this fraction lies within the distance threshold of a plane.
-    cluster_max_plane_fraction: 0.8
     # A cluster of at most this many points whose 3-D box is closer than fragment_join_m
     # (metres) to a larger cluster's is a piece of it (a thumb cut off from its palm).
     fragment_max_points: 600

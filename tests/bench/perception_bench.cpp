@@ -58,11 +58,7 @@ std::shared_ptr<const perception::Segmenter> makeSegmenter(const std::string& ki
   if (kind == "organized") {
     return std::make_shared<cloud::OrganizedSegmenter>(params);
   }
-  cloud::NaiveSegmenter::Params naive;
-  naive.workspace = params.workspace;
-  naive.plane_distance_m = params.plane_distance_threshold_m;
-  naive.cluster_tolerance_m = params.cluster_tolerance_m;
-  return std::make_shared<cloud::NaiveSegmenter>(naive);
+  return std::make_shared<cloud::NaiveSegmenter>(cloud::NaiveSegmenter::Params::like(params));
 }
 
 struct Figures {

@@ -9,7 +9,6 @@
 #include <anchorlab/anchoring/mlp_matcher.hpp>
 #include <anchorlab/anchoring/normal_bayes_matcher.hpp>
 #include <anchorlab/anchoring/svm_matcher.hpp>
-#include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/model_file.hpp>
 

@@ -21,6 +21,15 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
+NaiveSegmenter::Params NaiveSegmenter::Params::like(
+    const perception::SegmentationParams& organized) {
+  Params params;
+  params.workspace = organized.workspace;
+  params.plane_distance_m = organized.plane_distance_threshold_m;
+  params.cluster_tolerance_m = organized.cluster_tolerance_m;
+  return params;
+}
+
 NaiveSegmenter::NaiveSegmenter() : NaiveSegmenter(Params{}) {}
 NaiveSegmenter::NaiveSegmenter(Params params) : params_(std::move(params)) {}
 

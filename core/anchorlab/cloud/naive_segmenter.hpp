@@ -1,6 +1,7 @@
 #pragma once
 
 #include <anchorlab/cloud/segment_support.hpp>
+#include <anchorlab/perception/segmentation_params.hpp>
 #include <anchorlab/perception/segmenter.hpp>
 
 namespace anchorlab::cloud {
@@ -29,6 +30,10 @@ class NaiveSegmenter : public perception::Segmenter {
     /// Seed of RANSAC's sampling, so runs repeat.
     unsigned seed = 1;
     Workspace workspace;
+
+    /// The organized pipeline's workspace, plane distance and cluster tolerance, so the two
+    /// are compared on equal terms.
+    static Params like(const perception::SegmentationParams& organized);
   };
 
   NaiveSegmenter();

@@ -86,10 +86,8 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
 
   start = Clock::now();
   std::vector<pcl::ModelCoefficients> planes;
-  const std::vector<int> coarse_plane = findPlanes(coarse, normals, scale / (step * step), planes);
-  std::vector<bool> coarse_on_plane(coarse_plane.size());
-  std::transform(coarse_plane.begin(), coarse_plane.end(), coarse_on_plane.begin(),
-                 [](int plane) { return plane >= 0; });
+  const std::vector<bool> coarse_on_plane =
+      findPlanes(coarse, normals, scale / (step * step), planes);
   const std::vector<bool> on_plane =
       planeMembership(*cloud, coarse_on_plane, coarse->width, planes, result.plane_inliers);
   result.stage_ms.emplace_back("planes", msSince(start));
@@ -97,7 +95,7 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
   start = Clock::now();
   const auto min_points =
       static_cast<std::size_t>(std::max(1.0, std::round(params_.cluster_min_points * scale)));
-  result.segments = clusterCandidates(frame, window, *cloud, on_plane, planes, min_points);
+  result.segments = clusterCandidates(frame, window, *cloud, on_plane, min_points);
   result.stage_ms.emplace_back("clusters", msSince(start));
   if (result.plane_inliers.empty()) {
     result.warning = "no plane found: objects are clustered without a supporting surface";
@@ -108,10 +106,10 @@ perception::SegmentationResult OrganizedSegmenter::segment(const sensing::RgbdFr
   return result;
 }
 
-std::vector<int> OrganizedSegmenter::findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-                                                const pcl::PointCloud<pcl::Normal>::Ptr& normals,
-                                                double count_scale,
-                                                std::vector<pcl::ModelCoefficients>& planes) const {
+std::vector<bool> OrganizedSegmenter::findPlanes(
+    const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+    const pcl::PointCloud<pcl::Normal>::Ptr& normals, double count_scale,
+    std::vector<pcl::ModelCoefficients>& planes) const {
   pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> segmentation;
   segmentation.setMinInliers(
       static_cast<unsigned>(std::max(1.0, params_.plane_min_inliers * count_scale)));
@@ -134,13 +132,13 @@ std::vector<int> OrganizedSegmenter::findPlanes(const pcl::PointCloud<pcl::Point
   std::vector<pcl::PointIndices> boundaries;
   segmentation.segmentAndRefine(regions, planes, inliers, labels, label_indices, boundaries);
 
-  std::vector<int> plane_of(cloud->size(), -1);
-  for (std::size_t k = 0; k < inliers.size(); ++k) {
-    for (const int index : inliers[k].indices) {
-      plane_of[static_cast<std::size_t>(index)] = static_cast<int>(k);
+  std::vector<bool> on_plane(cloud->size(), false);
+  for (const pcl::PointIndices& plane : inliers) {
+    for (const int index : plane.indices) {
+      on_plane[static_cast<std::size_t>(index)] = true;
     }
   }
-  return plane_of;
+  return on_plane;
 }
 
 std::vector<bool> OrganizedSegmenter::planeMembership(
@@ -180,7 +178,7 @@ std::vector<bool> OrganizedSegmenter::planeMembership(
 std::vector<perception::Segment> OrganizedSegmenter::clusterCandidates(
     const sensing::RgbdFrame& frame, const cv::Rect& window,
     const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& on_plane,
-    const std::vector<pcl::ModelCoefficients>& planes, std::size_t min_points) const {
+    std::size_t min_points) const {
   // The candidates (valid, on no plane, inside the workspace) in an organized cloud of their
   // own, everything else NaN: PCL's connected components visit only finite points, so the
   // plane and background pixels cost nothing and cannot join a cluster.
@@ -209,7 +207,7 @@ std::vector<perception::Segment> OrganizedSegmenter::clusterCandidates(
 
   std::vector<std::vector<int>> kept;
   for (pcl::PointIndices& cluster : clusters) {
-    if (cluster.indices.size() >= min_points && !liesInPlane(cloud, cluster.indices, planes)) {
+    if (cluster.indices.size() >= min_points) {
       kept.push_back(std::move(cluster.indices));
     }
   }
@@ -275,26 +273,6 @@ void OrganizedSegmenter::joinFragments(const pcl::PointCloud<pcl::PointXYZ>& clo
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
                                 [](const std::vector<int>& c) { return c.empty(); }),
                  clusters.end());
-}
-
-bool OrganizedSegmenter::liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                     const std::vector<int>& indices,
-                                     const std::vector<pcl::ModelCoefficients>& planes) const {
-  if (planes.empty() || indices.empty()) {
-    return false;
-  }
-  std::size_t near = 0;
-  for (const int index : indices) {
-    const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(index)];
-    for (const pcl::ModelCoefficients& plane : planes) {
-      if (planeDistance(plane, p) < params_.plane_distance_threshold_m) {
-        ++near;
-        break;
-      }
-    }
-  }
-  return static_cast<double>(near) >=
-         params_.cluster_max_plane_fraction * static_cast<double>(indices.size());
 }
 
 }  // namespace anchorlab::cloud

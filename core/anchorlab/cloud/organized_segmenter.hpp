@@ -29,10 +29,10 @@ class OrganizedSegmenter : public perception::Segmenter {
   const Params& params() const { return params_; }
 
  private:
-  // Plane index per pixel of `cloud` (-1 on none); fills the plane models.
-  std::vector<int> findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-                              const pcl::PointCloud<pcl::Normal>::Ptr& normals, double count_scale,
-                              std::vector<pcl::ModelCoefficients>& planes) const;
+  // Per pixel of `cloud`: inlier of a plane? Fills the plane models.
+  std::vector<bool> findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                               const pcl::PointCloud<pcl::Normal>::Ptr& normals, double count_scale,
+                               std::vector<pcl::ModelCoefficients>& planes) const;
   // Per full-resolution point: on a plane? Fills each plane's full-resolution inlier count,
   // largest first.
   std::vector<bool> planeMembership(const pcl::PointCloud<pcl::PointXYZ>& cloud,
@@ -40,14 +40,13 @@ class OrganizedSegmenter : public perception::Segmenter {
                                     std::uint32_t coarse_width,
                                     const std::vector<pcl::ModelCoefficients>& planes,
                                     std::vector<int>& inlier_counts) const;
-  std::vector<perception::Segment> clusterCandidates(
-      const sensing::RgbdFrame& frame, const cv::Rect& window,
-      const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<bool>& on_plane,
-      const std::vector<pcl::ModelCoefficients>& planes, std::size_t min_points) const;
+  std::vector<perception::Segment> clusterCandidates(const sensing::RgbdFrame& frame,
+                                                     const cv::Rect& window,
+                                                     const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                                     const std::vector<bool>& on_plane,
+                                                     std::size_t min_points) const;
   void joinFragments(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                      std::vector<std::vector<int>>& clusters, std::size_t max_fragment) const;
-  bool liesInPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
-                   const std::vector<pcl::ModelCoefficients>& planes) const;
 
   Params params_;
 };

@@ -24,7 +24,6 @@ void readSegmentationParams(const Config& config, perception::SegmentationParams
   reader.read("plane_decimation", params.plane_decimation);
   reader.read("cluster_min_points", params.cluster_min_points);
   reader.read("cluster_tolerance_m", params.cluster_tolerance_m);
-  reader.read("cluster_max_plane_fraction", params.cluster_max_plane_fraction);
   reader.read("fragment_max_points", params.fragment_max_points);
   reader.read("fragment_join_m", params.fragment_join_m);
   reader.read("scale_counts", params.scale_counts);
@@ -48,10 +47,6 @@ void readSegmentationParams(const Config& config, perception::SegmentationParams
   requirePositive(config, "cluster_tolerance_m", params.cluster_tolerance_m);
   if (params.fragment_max_points < 0 || params.fragment_join_m < 0.0) {
     throw InputError(config.source() + ": perception.segmentation.fragment_*: must be ≥ 0");
-  }
-  if (params.cluster_max_plane_fraction <= 0.0 || params.cluster_max_plane_fraction > 1.0) {
-    throw InputError(config.source() +
-                     ": perception.segmentation.cluster_max_plane_fraction: must be in (0, 1]");
   }
   if (!(params.workspace.min_m.array() < params.workspace.max_m.array()).all()) {
     throw InputError(

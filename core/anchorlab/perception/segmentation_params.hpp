@@ -51,10 +51,6 @@ struct SegmentationParams {
   /// …whose 3-D box is closer than this to a larger cluster's joins it (a thumb cut off from
   /// its palm); 0 joins nothing. Metres.
   double fragment_join_m = 0.01;
-  /// A cluster with at least this fraction of its points within the distance threshold of a
-  /// plane is a piece of that plane the normals missed (noisy far table, shadow borders),
-  /// not an object.
-  double cluster_max_plane_fraction = 0.8;
   /// Scale the two counts by width × height / (960 × 540).
   bool scale_counts = true;
   Workspace workspace;

@@ -16,7 +16,7 @@ PerceivingSource::PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
 bool PerceivingSource::next(PerceptFrame& frame) {
   sensing::RgbdFrame rgbd;
   const bool more = frames_->next(rgbd);
-  warnings_ = frames_->warnings();
+  std::vector<std::string> warnings = frames_->warnings();
   if (more) {
     perception::PerceptionResult result;
     try {
@@ -26,14 +26,14 @@ bool PerceivingSource::next(PerceptFrame& frame) {
       std::snprintf(time, sizeof time, "%.3f", rgbd.time_s);
       result.warnings.push_back(frames_->name() + ": frame at " + time + " s: " + e.what());
     }
-    warnings_.insert(warnings_.end(), result.warnings.begin(), result.warnings.end());
+    warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
     frame.time_s = rgbd.time_s;
     frame.percepts = result.percepts;
     last_frame_ = std::move(rgbd);
     last_result_ = std::move(result);
   }
   if (sink_) {
-    for (const std::string& warning : warnings_) {
+    for (const std::string& warning : warnings) {
       sink_(warning);
     }
   }

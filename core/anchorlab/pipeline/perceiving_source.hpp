@@ -38,9 +38,6 @@ class PerceivingSource : public PerceptSource {
   const perception::PerceptionResult* lastResult() const {
     return last_result_ ? &*last_result_ : nullptr;
   }
-  /// Warnings of the last next(): the source's (skipped files) and perception's.
-  const std::vector<std::string>& warnings() const { return warnings_; }
-  const sensing::FrameSource& frames() const { return *frames_; }
 
  private:
   std::unique_ptr<sensing::FrameSource> frames_;
@@ -48,7 +45,6 @@ class PerceivingSource : public PerceptSource {
   std::vector<std::string> truth_ids_;
   std::optional<sensing::RgbdFrame> last_frame_;
   std::optional<perception::PerceptionResult> last_result_;
-  std::vector<std::string> warnings_;
   WarningSink sink_;
 };
 

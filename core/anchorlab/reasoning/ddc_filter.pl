@@ -3,7 +3,7 @@
 % facts of deterministic clauses). A step samples every variable at t+1 that a transition clause
 % defines, weighs each particle by the densities of the evidence, normalises, and resamples
 % systematically when the effective sample size falls under a threshold.
-:- module(ddc_filter, [ddc_init/3, ddc_step/3, ddc_query/3, ddc_particles/2, ddc_ess/2]).
+:- module(ddc_filter, [ddc_init/3, ddc_step/3, ddc_query/3, ddc_ess/2]).
 
 :- use_module(library(assoc)).
 :- use_module(library(lists)).
@@ -26,12 +26,6 @@ ddc_init(Model, N, Seed) :-
     length(Ps, N),
     maplist(=(W-Empty), Ps),
     nb_setval(Model, filter(Ps, 0)).
-
-%!  ddc_particles(+Model, -Particles) is det.
-%   The weighted particles, Weight-StateList with StateList a list of Variable-Value.
-ddc_particles(Model, Out) :-
-    nb_getval(Model, filter(Ps, _)),
-    maplist([W-S, W-L]>>assoc_to_list(S, L), Ps, Out).
 
 %!  ddc_ess(+Model, -ESS) is det.
 ddc_ess(Model, ESS) :-

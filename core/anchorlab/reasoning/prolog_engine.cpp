@@ -24,15 +24,18 @@ std::string textOf(term_t term) {
   return chars;
 }
 
-// Runs `text` (a term "Vars-Goal" whose Vars is unified with `argument` first) once.
-bool callWithText(const char* goal_text, const std::string& argument) {
+// Loads the module `name` from `text` (Prolog source compiled into the binary).
+bool loadModuleText(const std::string& name, const char* text) {
+  const std::string goal_text =
+      "T-(open_string(T, S), load_files(" + name + ", [stream(S)]), close(S))";
+  const std::string source = text;
   const fid_t frame = PL_open_foreign_frame();
   const term_t pair = PL_new_term_ref();
   const term_t var = PL_new_term_ref();
   const term_t goal = PL_new_term_ref();
-  const bool ok = PL_chars_to_term(goal_text, pair) && PL_get_arg(1, pair, var) &&
+  const bool ok = PL_chars_to_term(goal_text.c_str(), pair) && PL_get_arg(1, pair, var) &&
                   PL_get_arg(2, pair, goal) &&
-                  PL_unify_chars(var, PL_STRING | REP_UTF8, argument.size(), argument.c_str()) &&
+                  PL_unify_chars(var, PL_STRING | REP_UTF8, source.size(), source.c_str()) &&
                   PL_call(goal, nullptr);
   PL_discard_foreign_frame(frame);
   return ok;
@@ -56,23 +59,16 @@ PrologEngine::PrologEngine() {
         "embedded Prolog: SWI-Prolog did not start (is swi-prolog-core "
         "installed?)");
   }
-  if (!callWithText("T-(open_string(T, S), load_files(anchorlab_bootstrap, [stream(S)]), "
-                    "close(S))",
-                    detail::kPrologBootstrapText)) {
-    throw std::runtime_error("embedded Prolog: the bootstrap predicates did not load");
-  }
-  if (!callWithText("T-(open_string(T, S), load_files(ddc_model, [stream(S)]), close(S))",
-                    detail::kDdcModelText)) {
-    throw std::runtime_error("embedded Prolog: the DDC model reader did not load");
-  }
-  if (!callWithText("T-(open_string(T, S), load_files(ddc_distributions, [stream(S)]), "
-                    "close(S))",
-                    detail::kDdcDistributionsText)) {
-    throw std::runtime_error("embedded Prolog: the DDC distributions did not load");
-  }
-  if (!callWithText("T-(open_string(T, S), load_files(ddc_filter, [stream(S)]), close(S))",
-                    detail::kDdcFilterText)) {
-    throw std::runtime_error("embedded Prolog: the DDC particle filter did not load");
+  // In dependency order: the filter imports from the model reader and the distributions.
+  const std::pair<const char*, const char*> modules[] = {
+      {"anchorlab_bootstrap", detail::kPrologBootstrapText},
+      {"ddc_model", detail::kDdcModelText},
+      {"ddc_distributions", detail::kDdcDistributionsText},
+      {"ddc_filter", detail::kDdcFilterText}};
+  for (const auto& [name, text] : modules) {
+    if (!loadModuleText(name, text)) {
+      throw std::runtime_error(std::string("embedded Prolog: ") + name + " did not load");
+    }
   }
 }
 

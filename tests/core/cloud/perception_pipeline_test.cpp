@@ -106,6 +106,11 @@ TEST(PerceptionPipelineTest, ASourceGoesOnPastAFrameItCannotPerceive) {
     counts.push_back(frame.percepts.size());
   }
   EXPECT_EQ(counts, (std::vector<std::size_t>{3, 0, 3}));
+  // The last frame and what perception made of it stay for the views.
+  ASSERT_NE(source.lastFrame(), nullptr);
+  ASSERT_NE(source.lastResult(), nullptr);
+  EXPECT_EQ(source.lastResult()->percepts.size(), 3u);
+  EXPECT_EQ(source.lastFrame()->bgr.size(), source.lastResult()->segments.front().mask.size());
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("differ in size"), std::string::npos) << warnings[0];
   EXPECT_NE(warnings[0].find("frames: frame at"), std::string::npos) << warnings[0];
