@@ -1,5 +1,7 @@
 #include "app_options.hpp"
 
+#include <cstdio>
+
 #include <anchorlab/anchoring/matcher_io.hpp>
 #include <anchorlab/anchoring/rule_matcher.hpp>
 #include <anchorlab/classification/classifier_choice.hpp>
@@ -15,6 +17,19 @@
 #include "perception_inputs.hpp"
 
 namespace anchorlab::app {
+
+std::optional<int> parseVerbArguments(QCommandLineParser& parser, const QStringList& arguments,
+                                      const char* verb) {
+  if (!parser.parse(arguments)) {
+    std::fprintf(stderr, "anchorlab %s: %s\n", verb, qPrintable(parser.errorText()));
+    return 2;
+  }
+  if (parser.isSet("help")) {
+    std::fputs(qPrintable(parser.helpText()), stdout);
+    return 0;
+  }
+  return std::nullopt;
+}
 
 config::Config configFrom(const QCommandLineParser& parser) {
   return parser.isSet("config")

@@ -23,6 +23,12 @@ struct CommonInputs {
   std::shared_ptr<const anchoring::Matcher> matcher;
 };
 
+/// Parses the command line of `verb` (e.g. "run"). A bad one is one line on stderr,
+/// "anchorlab VERB: problem", and exit code 2; --help prints the help and exit code 0; both are
+/// returned for the verb to return. Nothing is returned when the verb should go on.
+std::optional<int> parseVerbArguments(QCommandLineParser& parser, const QStringList& arguments,
+                                      const char* verb);
+
 /// The defaults with the --config file of `parser` laid over them, when one is given.
 /// Throws InputError naming the file or key.
 config::Config configFrom(const QCommandLineParser& parser);

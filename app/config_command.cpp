@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include <QCommandLineParser>
 
@@ -19,13 +20,8 @@ int configCommand(const QStringList& arguments) {
   parser.addHelpOption();
   parser.addPositionalArgument("config", "The config verb.");
   parser.addOption({"config", "YAML file laid over the defaults.", "FILE"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab config: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "config")) {
+    return *exit;
   }
   try {
     const config::Config config = configFrom(parser);

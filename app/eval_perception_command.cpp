@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include <QCommandLineParser>
 #include <nlohmann/json.hpp>
@@ -105,13 +106,8 @@ int evalPerceptionCommand(const QStringList& arguments) {
                     "organized|naive", "organized"});
   parser.addOption({"config", "YAML file laid over the defaults.", "FILE"});
   parser.addOption({"json", "Also write the figures as JSON to FILE.", "FILE"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab eval-perception: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "eval-perception")) {
+    return *exit;
   }
   try {
     const config::Config config = configFrom(parser);

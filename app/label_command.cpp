@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include <QCommandLineParser>
 
@@ -40,13 +41,8 @@ int labelCommand(const QStringList& arguments) {
                     "Matcher that ranks the candidates: a model file, 'default' or "
                     "'rule' (default: matching.model of the configuration).",
                     "MODEL|default|rule"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab label: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "label")) {
+    return *exit;
   }
   try {
     if (!parser.isSet("scenario") || !parser.isSet("out")) {

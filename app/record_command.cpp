@@ -12,6 +12,8 @@
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
+#include "app_options.hpp"
+
 namespace anchorlab::app {
 namespace {
 
@@ -67,13 +69,8 @@ int recordCommand(const QStringList& arguments) {
   parser.addOption({"force",
                     "Write into a non-empty directory that is not an anchorlab sequence (its "
                     "other files stay)."});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab record: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "record")) {
+    return *exit;
   }
   if (parser.positionalArguments().size() > 1) {
     std::fprintf(stderr, "anchorlab record: unexpected argument '%s'\n",

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include <QCommandLineParser>
 
@@ -23,13 +24,8 @@ int runCommand(const QStringList& arguments) {
   parser.addPositionalArgument("run", "The run verb.");
   addCommonOptions(parser);
   parser.addOption({"report", "Write the run report (JSON) to FILE.", "FILE"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab run: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "run")) {
+    return *exit;
   }
   if (parser.positionalArguments().size() > 1) {
     std::fprintf(stderr, "anchorlab run: unexpected argument '%s'\n",

@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include <QCommandLineParser>
 #include <nlohmann/json.hpp>
@@ -136,13 +137,8 @@ int trainClassifierCommand(const QStringList& arguments) {
   parser.addOption(
       {"export-segments", "Also write every segment used as a segment directory.", "DIR"});
   parser.addOption({"config", "YAML file laid over the defaults (perception.attributes).", "FILE"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab train-classifier: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "train-classifier")) {
+    return *exit;
   }
   try {
     if (!parser.isSet("scenario") && !parser.isSet("segments")) {

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <utility>
 
 #include <QCommandLineParser>
@@ -66,13 +67,8 @@ int trainCommand(const QStringList& arguments) {
                     "MODEL"});
   parser.addOption({"json", "Also write the results as JSON to FILE.", "FILE"});
   parser.addOption({"config", "YAML file laid over the defaults (training.*).", "FILE"});
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "anchorlab train: %s\n", qPrintable(parser.errorText()));
-    return 2;
-  }
-  if (parser.isSet("help")) {
-    std::fputs(qPrintable(parser.helpText()), stdout);
-    return 0;
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "train")) {
+    return *exit;
   }
   try {
     if (!parser.isSet("labels")) {
