@@ -168,11 +168,25 @@ anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_distrib
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_filter.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
                      anchorlab::reasoning::detail kDdcFilterText)
+# The shipped DDC models, loadable as builtin:models/reasoning/NAME.pl
+# (reasoning/builtin_models.cpp).
+set(ANCHORLAB_REASONING_MODELS anchoring occlusion shell-game)
+set(ANCHORLAB_REASONING_MODEL_SOURCES)
+foreach(name IN LISTS ANCHORLAB_REASONING_MODELS)
+  string(REPLACE "-" "_" symbol "${name}")
+  anchorlab_embed_text(${PROJECT_SOURCE_DIR}/models/reasoning/${name}.pl
+                       ${CMAKE_CURRENT_BINARY_DIR}/embedded_reasoning_${symbol}.cpp
+                       anchorlab::reasoning::detail kReasoningModel_${symbol})
+  list(APPEND ANCHORLAB_REASONING_MODEL_SOURCES
+       ${CMAKE_CURRENT_BINARY_DIR}/embedded_reasoning_${symbol}.cpp)
+endforeach()
 add_library(anchorlab_reasoning STATIC
+  ${ANCHORLAB_REASONING_MODEL_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
+  anchorlab/reasoning/builtin_models.cpp
   anchorlab/reasoning/prolog_engine.cpp
   anchorlab/reasoning/ddc_filter.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl

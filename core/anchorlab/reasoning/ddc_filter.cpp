@@ -63,10 +63,50 @@ void DdcFilter::step(const std::vector<std::string>& evidence) {
   ++steps_;
 }
 
+std::string DdcFilter::atom(const std::string& text) {
+  return quoted(text);
+}
+
 std::vector<QueryAnswer> DdcFilter::query(const std::string& goal) const {
-  const std::vector<Bindings> rows =
-      PrologEngine::instance().solutions("ddc_filter:ddc_query(" + model_ + ", (" + goal +
-                                         "), A), member(G-P, A), term_string(G, Instance)");
+  return answersOf("ddc_filter:ddc_query(" + model_ + ", (" + goal +
+                   "), A), member(G-P, A), term_string(G, Instance)");
+}
+
+std::vector<QueryAnswer> DdcFilter::relations(const std::string& subject) const {
+  return answersOf("ddc_filter:ddc_relations(" + model_ + ", " + quoted(subject) +
+                   ", A), member(G-P, A), term_string(G, Instance)");
+}
+
+ParticleTable DdcFilter::particleValues(const std::vector<std::string>& variables,
+                                        std::size_t arity) const {
+  std::string list = "[";
+  for (const std::string& variable : variables) {
+    list += (list.size() > 1 ? ", " : "") + variable;
+  }
+  list += "]";
+  const std::vector<double> flat =
+      PrologEngine::instance().numbers("ddc_filter:ddc_particle_numbers(" + model_ + ", " + list +
+                                           ", " + std::to_string(arity) + ", Flat)",
+                                       "Flat");
+  ParticleTable table;
+  table.variables = variables.size();
+  table.arity = arity;
+  const std::size_t stride = 1 + variables.size() * arity;
+  if (flat.size() % stride != 0) {
+    throw std::runtime_error("DDC filter: particle values of unexpected size");
+  }
+  table.weights.reserve(flat.size() / stride);
+  table.values.reserve(flat.size() / stride * (stride - 1));
+  for (std::size_t start = 0; start < flat.size(); start += stride) {
+    table.weights.push_back(flat[start]);
+    table.values.insert(table.values.end(), flat.begin() + static_cast<long>(start) + 1,
+                        flat.begin() + static_cast<long>(start + stride));
+  }
+  return table;
+}
+
+std::vector<QueryAnswer> DdcFilter::answersOf(const std::string& goal) const {
+  const std::vector<Bindings> rows = PrologEngine::instance().solutions(goal, 100000);
   std::vector<QueryAnswer> answers;
   for (const Bindings& row : rows) {
     std::string instance = valueOf(row, "Instance");

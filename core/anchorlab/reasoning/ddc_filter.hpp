@@ -14,6 +14,23 @@ struct QueryAnswer {
   double probability = 0.0;
 };
 
+/// Every particle's weight and the values of some random variables in it, each of the same
+/// number of components (a position: 3).
+struct ParticleTable {
+  std::size_t variables = 0;
+  std::size_t arity = 0;
+  /// Normalised weight of each particle.
+  std::vector<double> weights;
+  /// Particle-major: component c of variable v in particle p at (p * variables + v) * arity + c;
+  /// NaN where the particle does not define the variable.
+  std::vector<double> values;
+
+  std::size_t particles() const { return weights.size(); }
+  double value(std::size_t particle, std::size_t variable, std::size_t component) const {
+    return values[(particle * variables + variable) * arity + component];
+  }
+};
+
 /// A DDC particle filter over one model file, run by the embedded SWI-Prolog
 /// (reasoning/ddc_filter.pl). Not thread-safe per instance; instances share the one Prolog
 /// runtime, each under a model name of its own.
@@ -41,6 +58,18 @@ class DdcFilter {
   /// belief, with its probability, most probable first.
   std::vector<QueryAnswer> query(const std::string& goal) const;
 
+  /// The current values of `variables` (random-variable terms as Prolog text, e.g.
+  /// "pos('cup-2')"), each a number or a list of `arity` numbers, in every particle.
+  ParticleTable particleValues(const std::vector<std::string>& variables, std::size_t arity) const;
+
+  /// Every binary fact about `subject` (an atom, e.g. "block-3") true in some particle —
+  /// under('block-3', 'cup-2'), occluded_by(...), whatever relation the model defines — with
+  /// its probability, most probable first.
+  std::vector<QueryAnswer> relations(const std::string& subject) const;
+
+  /// Quotes `text` as a Prolog atom ('cup-2').
+  static std::string atom(const std::string& text);
+
   /// 1 / Σ w² over the normalised particle weights.
   double effectiveSampleSize() const;
   std::size_t particleCount() const { return params_.particles; }
@@ -48,6 +77,9 @@ class DdcFilter {
   std::size_t steps() const { return steps_; }
 
  private:
+  /// Instance-probability answers of `goal`, which binds Instance and P per answer.
+  std::vector<QueryAnswer> answersOf(const std::string& goal) const;
+
   std::string model_;
   Params params_;
   std::size_t steps_ = 0;

@@ -3,7 +3,8 @@
 % facts of deterministic clauses). A step samples every variable at t+1 that a transition clause
 % defines, weighs each particle by the densities of the evidence, normalises, and resamples
 % systematically when the effective sample size falls under a threshold.
-:- module(ddc_filter, [ddc_init/3, ddc_step/3, ddc_query/3, ddc_ess/2]).
+:- module(ddc_filter, [ddc_init/3, ddc_step/3, ddc_query/3, ddc_ess/2,
+                       ddc_particle_numbers/4, ddc_relations/3]).
 
 :- use_module(library(assoc)).
 :- use_module(library(lists)).
@@ -165,7 +166,7 @@ holds(M, X:(t+1)) :- !, next_value(M, X, true).
 holds(_, X:t) :- !, now_value(X, true).
 holds(_, (observation(O) ~= V)) :- !,
     nb_getval(ddc_context, context(_, _, Next)),
-    get_assoc(observation(O), Next, V).
+    (   ground(O) -> get_assoc(observation(O), Next, V) ; gen_assoc(observation(O), Next, V) ).
 holds(M, (X ~= V)) :- !, static_value(M, X, V).
 holds(M, G) :- \+ \+ ddc_clause(M, static_det, G, _, _, _), !,
     ddc_clause(M, static_det, G, none, Body, _),
@@ -227,4 +228,48 @@ ddc_query(Model, Goal, Answers) :-
 query_holds(M, current(X) ~= V) :- !, holds(M, (X:t ~= V)).
 query_holds(M, current(G)) :- !, holds(M, G:t).
 query_holds(M, (X ~= V)) :- !, holds(M, (X:t ~= V)).
+query_holds(M, G) :- \+ \+ ddc_clause(M, static_det, G, _, _, _), !, holds(M, G).
 query_holds(M, G) :- holds(M, G:t).
+
+%!  ddc_relations(+Model, +Subject, -Answers) is det.
+%   Answers: Fact-Probability for every binary fact Name(Subject, Other) true in the current
+%   particles (under('block-3', 'cup-2'), occluded_by(...), any relation a model defines), most
+%   probable first.
+ddc_relations(Model, Subject, Answers) :-
+    nb_getval(Model, filter(Ps, _)),
+    findall(Fact-W,
+            ( member(W-S, Ps),
+              gen_assoc(Fact, S, true),
+              compound(Fact), compound_name_arity(Fact, _, 2), arg(1, Fact, Subject) ),
+            Pairs),
+    msort(Pairs, Sorted),
+    group_pairs_by_key(Sorted, Grouped),
+    findall(P-F, ( member(F-Ws, Grouped), sum_list(Ws, P) ), ByP),
+    sort(1, @>=, ByP, Desc),
+    findall(F-P, member(P-F, Desc), Answers).
+
+%!  ddc_particle_numbers(+Model, +Variables, +Arity, -Flat) is det.
+%   For each particle its weight, then for each random variable of Variables its current value
+%   as Arity numbers (a number, or a list of Arity numbers); nan for each number of a variable
+%   the particle does not define or holds no such value for. The coupling reads positions of
+%   tracked anchors this way, one call per frame.
+ddc_particle_numbers(Model, Variables, Arity, Flat) :-
+    nb_getval(Model, filter(Ps, _)),
+    particle_numbers(Ps, Variables, Arity, Flat).
+
+particle_numbers([], _, _, []).
+particle_numbers([W-S|Rest], Variables, Arity, [W|Out]) :-
+    variable_numbers(Variables, S, Arity, Out, Tail),
+    particle_numbers(Rest, Variables, Arity, Tail).
+
+variable_numbers([], _, _, Tail, Tail).
+variable_numbers([X|Xs], S, Arity, Out, Tail) :-
+    (   get_assoc(X, S, V), value_numbers(V, Arity, Ns)
+    ->  true
+    ;   Nan is nan, length(Ns, Arity), maplist(=(Nan), Ns)
+    ),
+    append(Ns, Mid, Out),
+    variable_numbers(Xs, S, Arity, Mid, Tail).
+
+value_numbers(V, 1, [V]) :- number(V), !.
+value_numbers(V, Arity, V) :- is_list(V), length(V, Arity), maplist(number, V).

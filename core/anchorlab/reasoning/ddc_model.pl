@@ -3,6 +3,7 @@
 % into clauses the particle filter evaluates; plain Prolog in the file goes into the model's own
 % module. Compiled into anchorlab (reasoning/prolog_engine.cpp loads it after the bootstrap).
 :- module(ddc_model, [ddc_load_model/3, ddc_clause/6, ddc_builtin/2, ddc_distribution/1,
+                      ddc_builtin_model/2,
                       op(700, xfx, ~), op(700, xfx, ~=), op(1100, xfx, <-)]).
 
 % H:t+1 ~ D <- Body  (also written := in older dcpf models), H ~ D := Body, H := Body.
@@ -13,7 +14,11 @@
 :- op(1100, xfx, <-).
 :- op(1100, xfx, :=).
 
-:- dynamic ddc_clause/6, ddc_builtin/2.
+:- dynamic ddc_clause/6, ddc_builtin/2, ddc_builtin_model/2.
+
+%!  ddc_builtin_model(?Name, ?Text)
+%   The model files compiled into anchorlab (models/reasoning/), by their name
+%   "builtin:models/reasoning/File.pl"; asserted by reasoning/prolog_engine.cpp at start.
 
 %!  ddc_clause(?Model, ?Kind, ?Head, ?Distribution, ?Body, ?Where)
 %   Kind: transition (H:t+1 ~ D), transition_det (H:t+1 <- B), static (H ~ D), static_det
@@ -35,11 +40,31 @@ ddc_load_model(File, Model, Problems) :-
     retractall(ddc_clause(Model, _, _, _, _, _)),
     retractall(ddc_builtin(Model, _)),
     forget_module(Model),
-    catch(setup_call_cleanup(open(File, read, Stream),
+    load_file(File, Model, Problems).
+
+% Reads File's clauses into Model; a builtin: name reads the text compiled into anchorlab.
+load_file(File, Model, Problems) :-
+    catch(setup_call_cleanup(open_model(File, Stream),
                              read_clauses(Stream, File, Model, Problems),
                              close(Stream)),
           E,
           ( exception_line(File, E, Line), Problems = [Line] )).
+
+open_model(File, Stream) :-
+    (   ddc_builtin_model(File, Text)
+    ->  open_string(Text, Stream)
+    ;   sub_atom(File, 0, _, _, 'builtin:')
+    ->  throw(error(existence_error(source_sink, File), _))
+    ;   open(File, read, Stream)
+    ).
+
+% An included file is named relative to the including one (builtin: names too).
+included_path(From, Name, Path) :-
+    (   is_absolute_file_name(Name)
+    ->  Path = Name
+    ;   file_directory_name(From, Dir),
+        atomic_list_concat([Dir, '/', Name], Path)
+    ).
 
 forget_module(Model) :-
     (   current_module(Model)
@@ -77,12 +102,21 @@ exception_line(File, E, Line) :-
     format(string(Line), "~w: ~q", [File, E]).
 
 % One clause of the model file.
+add_clause((:- include(Name)), Model, From:_Line) :- !,
+    included_path(From, Name, Path),
+    load_file(Path, Model, Problems),
+    (   Problems == []
+    ->  true
+    ;   atomic_list_concat(Problems, '; ', Joined),
+        format(string(M), "in the included ~w: ~w", [Name, Joined]),
+        throw(model_error(M))
+    ).
 add_clause((:- Directive), _Model, _Where) :- !,
     (   Directive = use_module(_) -> true      % the dcpf header: not needed here
     ;   Directive = use_module(_, _) -> true
     ;   Directive = set_options(_) -> true
     ;   Directive = initialization(_) -> true
-    ;   throw(model_error("directives other than use_module/1 are not run"))
+    ;   throw(model_error("directives other than use_module/1 and include/1 are not run"))
     ).
 add_clause(builtin(Goal), Model, _Where) :- !,
     assertz(ddc_builtin(Model, Goal)).

@@ -1,6 +1,7 @@
 % Predicates the C++ side of anchorlab's embedded SWI-Prolog calls (reasoning/prolog_engine.cpp).
 % Loaded once per process from the text compiled into the binary.
-:- module(anchorlab_bootstrap, [anchorlab_consult/2, anchorlab_solutions/4]).
+:- module(anchorlab_bootstrap, [anchorlab_consult/2, anchorlab_solutions/4,
+                                anchorlab_numbers/4]).
 
 :- dynamic collected/1.
 
@@ -44,6 +45,31 @@ anchorlab_solutions(GoalText, Limit, Rows, Error) :-
           ),
           E,
           ( Rows = [], exception_text(E, Error) )).
+
+%!  anchorlab_numbers(+GoalText, +Name, -Numbers, -Error) is det.
+%   Numbers: the flat list of numbers (nan allowed) that the first solution of GoalText binds
+%   to its variable Name, as floats. Error: "" or the one-line message of an exception, or of
+%   a goal that fails or binds Name to something else.
+anchorlab_numbers(GoalText, Name, Numbers, Error) :-
+    catch(( term_string(Goal, GoalText, [variable_names(Names)]),
+            (   memberchk(Name=Value, Names)
+            ->  true
+            ;   throw(error(existence_error(variable, Name), _))
+            ),
+            (   once(Goal)
+            ->  true
+            ;   throw(error(goal_failed(GoalText), _))
+            ),
+            (   is_list(Value), maplist(number, Value)
+            ->  maplist(as_float, Value, Numbers)
+            ;   throw(error(type_error(list_of_numbers, Value), _))
+            ),
+            Error = ""
+          ),
+          E,
+          ( Numbers = [], exception_text(E, Error) )).
+
+as_float(X, F) :- ( float(X) -> F = X ; F is float(X) ).
 
 % Variables left unbound, and those named _Like this (Prolog's "don't care"), say nothing.
 row(Names, Row) :-

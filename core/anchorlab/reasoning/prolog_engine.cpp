@@ -3,6 +3,7 @@
 #include <SWI-Prolog.h>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/reasoning/builtin_models.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
 namespace anchorlab::reasoning {
@@ -41,6 +42,25 @@ bool loadModuleText(const std::string& name, const char* text) {
   return ok;
 }
 
+// Makes `model`'s text readable as ddc_model:ddc_builtin_model(Name, Text).
+bool registerBuiltinModel(const BuiltinModel& model) {
+  const std::string text = model.text;
+  const fid_t frame = PL_open_foreign_frame();
+  const term_t triple = PL_new_term_ref();
+  const term_t name = PL_new_term_ref();
+  const term_t body = PL_new_term_ref();
+  const term_t goal = PL_new_term_ref();
+  const term_t rest = PL_new_term_ref();
+  const bool ok = PL_chars_to_term("N-T-assertz(ddc_model:ddc_builtin_model(N, T))", triple) &&
+                  PL_get_arg(1, triple, rest) && PL_get_arg(2, triple, goal) &&
+                  PL_get_arg(1, rest, name) && PL_get_arg(2, rest, body) &&
+                  PL_unify_chars(name, PL_ATOM | REP_UTF8, model.name.size(), model.name.c_str()) &&
+                  PL_unify_chars(body, PL_STRING | REP_UTF8, text.size(), text.c_str()) &&
+                  PL_call(goal, nullptr);
+  PL_discard_foreign_frame(frame);
+  return ok;
+}
+
 }  // namespace
 
 PrologEngine& PrologEngine::instance() {
@@ -68,6 +88,12 @@ PrologEngine::PrologEngine() {
   for (const auto& [name, text] : modules) {
     if (!loadModuleText(name, text)) {
       throw std::runtime_error(std::string("embedded Prolog: ") + name + " did not load");
+    }
+  }
+  // The shipped DDC models, readable by name (ddc_model:ddc_builtin_model/2).
+  for (const BuiltinModel& model : builtinModels()) {
+    if (!registerBuiltinModel(model)) {
+      throw std::runtime_error("embedded Prolog: " + model.name + " was not registered");
     }
   }
 }
@@ -143,6 +169,34 @@ std::vector<Bindings> PrologEngine::solutions(const std::string& goal, std::size
     throw std::runtime_error(goal + ": " + error);
   }
   return rows;
+}
+
+std::vector<double> PrologEngine::numbers(const std::string& goal, const std::string& variable) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  attachThread();
+  const fid_t frame = PL_open_foreign_frame();
+  const term_t args = PL_new_term_refs(4);
+  static const predicate_t read = PL_predicate("anchorlab_numbers", 4, "anchorlab_bootstrap");
+  std::vector<double> values;
+  std::string error;
+  if (!PL_unify_chars(args, PL_STRING | REP_UTF8, goal.size(), goal.c_str()) ||
+      !PL_unify_chars(args + 1, PL_ATOM | REP_UTF8, variable.size(), variable.c_str()) ||
+      !PL_call_predicate(nullptr, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, read, args)) {
+    error = "the query could not be run";
+  } else {
+    error = textOf(args + 3);
+    const term_t tail = PL_copy_term_ref(args + 2);
+    const term_t head = PL_new_term_ref();
+    double value = 0.0;
+    while (PL_get_list(tail, head, tail) && PL_get_float(head, &value)) {
+      values.push_back(value);
+    }
+  }
+  PL_discard_foreign_frame(frame);
+  if (!error.empty()) {
+    throw std::runtime_error(goal + ": " + error);
+  }
+  return values;
 }
 
 }  // namespace anchorlab::reasoning

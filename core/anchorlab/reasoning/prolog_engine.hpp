@@ -34,6 +34,12 @@ class PrologEngine {
   /// std::runtime_error with SWI-Prolog's message for a goal that does not parse or raises.
   std::vector<Bindings> solutions(const std::string& goal, std::size_t limit = 1000);
 
+  /// The flat list of numbers that the first solution of `goal` binds to its variable
+  /// `variable`, as doubles (NaN where Prolog has nan). Throws std::runtime_error when the goal
+  /// does not parse, raises, fails, or binds something else. Reads the list without writing it
+  /// as text: the coupling reads every particle's positions this way each frame.
+  std::vector<double> numbers(const std::string& goal, const std::string& variable);
+
   PrologEngine(const PrologEngine&) = delete;
   PrologEngine& operator=(const PrologEngine&) = delete;
 

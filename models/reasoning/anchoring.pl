@@ -1,0 +1,48 @@
+% anchoring.pl: the temporary world model's base (models/README.md, "Reasoning models").
+% The paper's initial belief and observation model, for the anchors anchorlab feeds in.
+%
+% Evidence, each frame (core/pipeline/reasoning_coupling.cpp):
+%   observation(pos(A)) ~= [X, Y, Z]                         anchor A observed here (metres)
+%   observation(attributes(A)) ~= attributes(Class, Colour, [SX, SY, SZ])
+%   observation(unseen(A)) ~= true                           anchor A known, not observed
+% Beliefs the coupling reads back: pos(A) for the position of every anchor not observed, and
+% every binary fact about it (here: none; see occlusion.pl and shell-game.pl).
+
+% What the anchor is: copied from the newest observation, kept while unseen.
+attributes(A):t+1 ~ val(V) <- observation(attributes(A)) ~= V.
+attributes(A):t+1 ~ val(V) <- attributes(A):t ~= V, \+ observation(attributes(A)) ~= _.
+
+% Initial belief and re-observation: an observed anchor is where it is seen, within the
+% camera's noise. The anchoring system already decided which anchor the percept is, so the
+% observation fixes the position instead of weighing a prediction: weighing every visible
+% object each frame would only add noise to the weights of hypotheses about hidden ones.
+pos(A):t+1 ~ gaussian(P, Cov) <- observation(pos(A)) ~= P, observed_cov(Cov).
+
+% Hidden: a known anchor the camera does not see this frame.
+hidden(A):t+1 <- observation(unseen(A)) ~= true, pos(A):t ~= _.
+
+% A hidden anchor that nothing moves stays where it was, a little less certain each frame.
+% occlusion.pl and shell-game.pl add what moves a hidden anchor, each with a clause of
+% moved_while_hidden/1, so the clauses for pos/1 exclude each other.
+pos(A):t+1 ~ gaussian(P, Cov) <-
+    hidden(A):t+1, \+ moved_while_hidden(A), pos(A):t ~= P, still_cov(Cov).
+moved_while_hidden(_) := fail.
+
+% Observation model: a reappearing anchor weighs each particle by how near the particle
+% believed it to be. Visible anchors give no weight (see pos/1 above).
+observation(pos(A)):t+1 ~ gaussian(P, Cov) <- hidden(A):t, pos(A):t ~= P, reappear_cov(Cov).
+
+% Noise, as 3 x 3 covariances flattened row by row (m^2).
+observed_cov([1.0e-4, 0, 0, 0, 1.0e-4, 0, 0, 0, 1.0e-4]).     % 1 cm
+still_cov([1.0e-5, 0, 0, 0, 1.0e-5, 0, 0, 0, 1.0e-6]).        % 3 mm a frame, less in z
+carried_cov([2.5e-5, 0, 0, 0, 2.5e-5, 0, 0, 0, 1.0e-6]).      % 5 mm a frame
+reappear_cov([2.5e-3, 0, 0, 0, 2.5e-3, 0, 0, 0, 2.5e-3]).     % 5 cm
+
+% Helpers over the attributes.
+class_of(A, Class) := attributes(A):t+1 ~= attributes(Class, _, _).
+size_of(A, Size) := attributes(A):t+1 ~= attributes(_, _, Size).
+vanished(A) := hidden(A):t+1, \+ hidden(A):t.
+
+% Distance on the table (x, y), metres.
+xy_distance([X1, Y1|_], [X2, Y2|_], D) :- D is sqrt((X1 - X2) ** 2 + (Y1 - Y2) ** 2).
+max_extent([SX, SY, SZ], M) :- M is max(SX, max(SY, SZ)).
