@@ -2,6 +2,8 @@ add_executable(anchorlab
   main.cpp
   app_options.cpp
   perception_inputs.cpp
+  reasoning_inputs.cpp
+  query_printer.cpp
   eval_perception_command.cpp
   run_command.cpp
   config_command.cpp
@@ -11,7 +13,7 @@ add_executable(anchorlab
   train_classifier_command.cpp
   gui_command.cpp
 )
-target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_cloud anchorlab_ui Qt5::Widgets
+target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_cloud anchorlab_reasoning anchorlab_ui Qt5::Widgets
                       anchorlab_warnings)
 install(TARGETS anchorlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/anchorlab.desktop

@@ -7,10 +7,13 @@
 #include <QCommandLineParser>
 
 #include <anchorlab/common/atomic_file.hpp>
+#include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/pipeline/run_report.hpp>
 
 #include "app_options.hpp"
+#include "query_printer.hpp"
+#include "reasoning_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -23,7 +26,17 @@ int runCommand(const QStringList& arguments) {
   parser.addHelpOption();
   parser.addPositionalArgument("run", "The run verb.");
   addCommonOptions(parser);
+  addReasoningOptions(parser);
   parser.addOption({"report", "Write the run report (JSON) to FILE.", "FILE"});
+  parser.addOption({"query",
+                    "Ask the reasoner GOAL (e.g. 'under(block-1, C)'; anchor ids may be written "
+                    "bare) at --query-at and print every answer with its probability. "
+                    "Repeatable.",
+                    "GOAL"});
+  parser.addOption({"query-at",
+                    "Stream time of the --query answers: the first frame at or after SECONDS "
+                    "(default: the last frame).",
+                    "SECONDS"});
   if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "run")) {
     return *exit;
   }
@@ -33,22 +46,53 @@ int runCommand(const QStringList& arguments) {
     return 2;
   }
   try {
+    const QStringList goals = parser.values("query");
+    std::optional<double> query_at;
+    if (parser.isSet("query-at")) {
+      bool ok = false;
+      query_at = parser.value("query-at").toDouble(&ok);
+      if (!ok || !(*query_at >= 0.0)) {
+        throw InputError("--query-at: expected seconds ≥ 0, got '" +
+                         parser.value("query-at").toStdString() + "'");
+      }
+    }
+    if (parser.isSet("query-at") && goals.isEmpty()) {
+      throw InputError("--query-at needs a --query");
+    }
     const CommonInputs inputs = loadCommonInputs(parser);
+    const std::shared_ptr<pipeline::Reasoner> reasoner =
+        reasonerFrom(parser, inputs.params.reasoning);
+    if (!goals.isEmpty() && !reasoner) {
+      throw InputError("--query needs the reasoner, which is off");
+    }
     anchoring::AnchoringSystem system(inputs.params.anchoring, inputs.matcher);
     pipeline::ReplayRunner runner(*inputs.source, system);
+    runner.setReasoner(reasoner);
     pipeline::RunReportBuilder report(*inputs.source);
+    QueryPrinter queries(goals, query_at);
+    std::string reasoner_status = runner.reasoner() ? runner.reasoner()->description() : "none";
+    double last_time_s = 0.0;
     while (!runner.finished()) {
-      report.addFrame(*runner.step());
+      const std::shared_ptr<const pipeline::Snapshot> snapshot = runner.step();
+      for (const std::string& warning : snapshot->warnings) {
+        std::fprintf(stderr, "anchorlab: warning: %s\n", warning.c_str());
+      }
+      report.addFrame(*snapshot);
+      queries.afterFrame(runner, snapshot->time_s);
+      reasoner_status = snapshot->reasoner;
+      last_time_s = snapshot->time_s;
     }
-    std::printf("input: %s\nmatcher: %s\n%s\n", inputs.source->name().c_str(),
-                system.matcher().description().c_str(),
+    queries.atEnd(runner, last_time_s);
+    report.setQueries(queries.answers());
+    std::printf("input: %s\nmatcher: %s\nreasoner: %s\n%s\n", inputs.source->name().c_str(),
+                system.matcher().description().c_str(), reasoner_status.c_str(),
                 pipeline::formatSummary(report.summary()).c_str());
     if (parser.isSet("report")) {
       const std::string path = parser.value("report").toStdString();
       writeFileAtomically(path, report.report().dump(1) + "\n");
       std::printf("report: %s\n", path.c_str());
     }
-    return 0;
+    return queries.failed() ? 1 : 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "anchorlab run: %s\n", e.what());
     return 1;

@@ -113,6 +113,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/scenario_source.cpp
   anchorlab/pipeline/perceiving_source.cpp
   anchorlab/pipeline/run_report.cpp
+  anchorlab/pipeline/hidden_object_log.cpp
   anchorlab/sim/scene.cpp
   anchorlab/sim/camera.cpp
   anchorlab/sim/ray_geometry.cpp
@@ -188,6 +189,7 @@ add_library(anchorlab_reasoning STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
   anchorlab/reasoning/builtin_models.cpp
   anchorlab/reasoning/prolog_engine.cpp
-  anchorlab/reasoning/ddc_filter.cpp)
+  anchorlab/reasoning/ddc_filter.cpp
+  anchorlab/pipeline/ddc_reasoner.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
                       anchorlab_warnings)

@@ -120,6 +120,22 @@ training:
   # k-NN neighbours.
   knn_k: 3
 
+reasoning:
+  # The temporary world model: a DDC particle filter over the anchors (README "Reasoning").
+  # false: anchoring alone (as --no-reasoning).
+  enabled: true
+  # "default" (models/reasoning/shell-game.pl, compiled in) or the path of a DDC model file.
+  model: default
+  particles: 300
+  # Seeds the filter's sampling: the same seed, model and input give the same beliefs.
+  seed: 1
+  # Resample when the effective sample size falls under this fraction of the particles.
+  resample_below: 0.5
+  # A tracked anchor's position similarity to a percept: "particles" (weight-averaged
+  # exp(-L2) over its particles, so a belief with two modes matches at either) or "mean"
+  # (exp(-L2) to the particles' mean, the paper's feedback).
+  position_similarity: particles
+
 replay:
   # GUI playback speed relative to stream time (0 = as fast as possible).
   speed: 1.0

@@ -55,7 +55,10 @@ gtest_discover_tests(anchorlab_cloud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 
 # The embedded SWI-Prolog in its own executable: one Prolog runtime per process.
 add_executable(anchorlab_reasoning_tests reasoning/prolog_engine_test.cpp reasoning/ddc_model_test.cpp
-  reasoning/ddc_distributions_test.cpp reasoning/ddc_filter_test.cpp)
-target_link_libraries(anchorlab_reasoning_tests PRIVATE anchorlab_reasoning GTest::gtest_main
-                      anchorlab_warnings)
+  reasoning/ddc_distributions_test.cpp reasoning/ddc_filter_test.cpp
+  pipeline/ddc_reasoner_test.cpp)
+target_link_libraries(anchorlab_reasoning_tests PRIVATE anchorlab_reasoning anchorlab_test_support
+                      GTest::gtest_main anchorlab_warnings)
+target_compile_definitions(anchorlab_reasoning_tests PRIVATE
+  ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_reasoning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

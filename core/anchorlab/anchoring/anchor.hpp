@@ -4,6 +4,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <anchorlab/anchoring/percept.hpp>
 
@@ -21,6 +22,26 @@ enum class AnchorState {
 /// "observed", "tracked" or "lost".
 const char* anchorStateName(AnchorState state);
 
+/// One particle of a belief: where it puts the object, and its normalised weight.
+struct WeightedPosition {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+};
+
+/// A relation the inference system believes holds of an anchor, e.g. under(block-3, cup-2)
+/// with probability 0.91.
+struct RelationBelief {
+  /// The relation's name ("under", "occluded_by") and its two arguments, the first the anchor.
+  std::string relation;
+  std::string subject;
+  std::string object;
+  /// The weight of the particles where it holds.
+  double probability = 0.0;
+
+  /// "under(block-3, cup-2)".
+  std::string text() const { return relation + "(" + subject + ", " + object + ")"; }
+};
+
 /// The inference system's belief about an anchor that is not observed (track functionality).
 struct TrackBelief {
   /// Stream time of the belief, seconds.
@@ -31,6 +52,13 @@ struct TrackBelief {
   Eigen::Vector3d stddev_m = Eigen::Vector3d::Zero();
   /// Number of particles behind the belief.
   std::size_t particle_count = 0;
+  /// Weighted covariance of the particles' positions, m².
+  Eigen::Matrix3d covariance_m2 = Eigen::Matrix3d::Zero();
+  /// The particles themselves (those that place the object), weights summing to 1: a belief
+  /// may have several modes (under cup 1 or cup 2), which the mean alone hides.
+  std::vector<WeightedPosition> particles;
+  /// The relations believed of the anchor, most probable first.
+  std::vector<RelationBelief> relations;
 };
 
 /// A persistent symbolic representation of one object: the permanent world model holds one per

@@ -8,10 +8,39 @@
 namespace anchorlab::anchoring {
 namespace {
 
+// Σ w exp(-‖p - y‖) over a belief's particles: a percept near any mode of a multi-modal belief
+// scores as that mode's weight says, where the mean may lie between the modes, near nothing.
+double particleSimilarity(const TrackBelief& belief, const Eigen::Vector3d& y_m) {
+  double similarity = 0.0;
+  double total = 0.0;
+  for (const WeightedPosition& particle : belief.particles) {
+    similarity += particle.weight * positionSimilarity(particle.position_m, y_m);
+    total += particle.weight;
+  }
+  return total > 0.0 ? similarity / total : positionSimilarity(belief.mean_m, y_m);
+}
+
+// The similarities of one pair as the matcher sees them: a tracked anchor is compared where
+// the inference system believes it is. pairRows does the same for a whole frame, faster.
+SimilarityVector similaritiesToAnchor(const Anchor& anchor, const ObservationFeatures& stored,
+                                      const ObservationFeatures& percept, double time_s,
+                                      bool position_from_particles) {
+  ObservationFeatures anchor_features = stored;
+  anchor_features.position_m = anchor.position();
+  SimilarityVector vector =
+      similarities(anchor_features, percept, std::max(0.0, time_s - anchor.last_observed_s));
+  if (position_from_particles && anchor.state == AnchorState::kTracked && anchor.belief &&
+      !anchor.belief->particles.empty()) {
+    vector[static_cast<std::size_t>(Feature::kPosition)] =
+        particleSimilarity(*anchor.belief, percept.position_m);
+  }
+  return vector;
+}
+
 // Similarity rows of every (percept, anchor) pair, percept-major: row p * anchors + a.
 void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentWorldModel& world,
-              double time_s, FeatureSet set, std::vector<SimilarityVector>& vectors,
-              cv::Mat& rows) {
+              double time_s, FeatureSet set, bool position_from_particles,
+              std::vector<SimilarityVector>& vectors, cv::Mat& rows) {
   const std::size_t anchor_count = world.anchors().size();
   const int columns = featureCount(set);
   vectors.resize(percepts.size() * anchor_count);
@@ -21,6 +50,7 @@ void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentW
   std::vector<const ObservationFeatures*> anchor_features(anchor_count);
   std::deque<ObservationFeatures> tracked_copies;
   std::vector<double> time_similarity(anchor_count);
+  std::vector<const TrackBelief*> particle_beliefs(anchor_count, nullptr);
   for (std::size_t a = 0; a < anchor_count; ++a) {
     anchor_features[a] = &world.features(a);
     const Anchor& anchor = world.anchors()[a];
@@ -29,12 +59,19 @@ void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentW
       tracked_copies.push_back(world.features(a));
       tracked_copies.back().position_m = anchor.position();
       anchor_features[a] = &tracked_copies.back();
+      if (position_from_particles && !anchor.belief->particles.empty()) {
+        particle_beliefs[a] = &*anchor.belief;
+      }
     }
   }
   for (std::size_t p = 0; p < percepts.size(); ++p) {
     for (std::size_t a = 0; a < anchor_count; ++a) {
       const std::size_t index = p * anchor_count + a;
       vectors[index] = similaritiesGivenTime(*anchor_features[a], percepts[p], time_similarity[a]);
+      if (particle_beliefs[a] != nullptr) {
+        vectors[index][static_cast<std::size_t>(Feature::kPosition)] =
+            particleSimilarity(*particle_beliefs[a], percepts[p].position_m);
+      }
       float* row = rows.ptr<float>(static_cast<int>(index));
       for (int c = 0; c < columns; ++c) {
         row[c] = static_cast<float>(vectors[index][static_cast<std::size_t>(c)]);
@@ -94,7 +131,8 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
   const std::vector<ObservationFeatures> features = validatedFeatures(percepts, time_s);
   const std::size_t anchor_count = world_.anchors().size();
   std::vector<SimilarityVector>& vectors = pair_vectors_;
-  pairRows(features, world_, time_s, matcher_->featureSet(), vectors, pair_rows_);
+  pairRows(features, world_, time_s, matcher_->featureSet(), params_.position_from_particles,
+           vectors, pair_rows_);
   pair_scores_.clear();
   if (pair_rows_.rows > 0) {
     matcher_->scoreBatch(pair_rows_, pair_scores_);
@@ -152,10 +190,8 @@ FrameDecision AnchoringSystem::commit(
       throw std::invalid_argument("anchor '" + id + "' given to two percepts");
     }
     const std::size_t index = static_cast<std::size_t>(anchor - world_.anchors().data());
-    ObservationFeatures anchor_features = world_.features(index);
-    anchor_features.position_m = anchor->position();
-    vectors.push_back(similarities(anchor_features, features[p],
-                                   std::max(0.0, time_s - anchor->last_observed_s)));
+    vectors.push_back(similaritiesToAnchor(*anchor, world_.features(index), features[p], time_s,
+                                           params_.position_from_particles));
     chosen[p] = Candidate{id, vectors.back(), 0.0};
     chosen_percepts.push_back(p);
   }
@@ -214,10 +250,10 @@ std::vector<Candidate> AnchoringSystem::bestCandidates(const Percept& percept, d
     if (window_k_s && !anchor.lastSeenWithin(time_s, *window_k_s)) {
       continue;
     }
-    ObservationFeatures anchor_features = world_.features(a);
-    anchor_features.position_m = anchor.position();
-    const double since = std::max(0.0, time_s - anchor.last_observed_s);
-    candidates.push_back({anchor.id, similarities(anchor_features, features, since), 0.0});
+    candidates.push_back({anchor.id,
+                          similaritiesToAnchor(anchor, world_.features(a), features, time_s,
+                                               params_.position_from_particles),
+                          0.0});
     vectors.push_back(candidates.back().similarities);
   }
   if (candidates.empty()) {

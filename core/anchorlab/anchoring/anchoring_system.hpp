@@ -21,6 +21,9 @@ class AnchoringSystem {
     PermanentWorldModel::Params world;
     /// How many candidates `bestCandidates` returns by default.
     std::size_t candidate_count = 3;
+    /// A tracked anchor's position similarity: the weight-averaged exp(-L2) over its belief's
+    /// particles (true), or exp(-L2) to the belief's mean as in the paper (false).
+    bool position_from_particles = true;
   };
 
   /// `matcher` must not be null.

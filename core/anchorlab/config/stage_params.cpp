@@ -109,6 +109,30 @@ void readOracle(const Config& config, sim::OracleSegmenter::Params& params) {
   simulation.finish();
 }
 
+void readReasoning(const Config& config, StageParams& params) {
+  SectionReader reader(config, "reasoning");
+  reader.read("enabled", params.reasoning.enabled);
+  reader.read("model", params.reasoning.model);
+  reader.read("particles", params.reasoning.particles);
+  reader.read("seed", params.reasoning.seed);
+  reader.read("resample_below", params.reasoning.resample_below);
+  std::string similarity = "particles";
+  reader.read("position_similarity", similarity);
+  reader.finish();
+  if (similarity != "particles" && similarity != "mean") {
+    throw InputError(config.source() +
+                     ": reasoning.position_similarity: expected particles or mean, got '" +
+                     similarity + "'");
+  }
+  params.anchoring.position_from_particles = similarity == "particles";
+  if (params.reasoning.particles < 1) {
+    throw InputError(config.source() + ": reasoning.particles: must be at least 1");
+  }
+  if (!(params.reasoning.resample_below >= 0.0 && params.reasoning.resample_below <= 1.0)) {
+    throw InputError(config.source() + ": reasoning.resample_below: must be in [0, 1]");
+  }
+}
+
 }  // namespace
 
 StageParams readStageParams(const Config& config) {
@@ -119,6 +143,7 @@ StageParams readStageParams(const Config& config) {
   readOracle(config, params.oracle);
   readSegmentationParams(config, params.segmentation);
   readClassifier(config, params.classifier);
+  readReasoning(config, params);
   SectionReader replay(config, "replay");
   replay.read("speed", params.replay.speed);
   replay.finish();

@@ -16,6 +16,16 @@ struct ReplayParams {
   double speed = 1.0;
 };
 
+/// The reasoner coupled to the anchors (pipeline/ddc_reasoner), as the configuration sets it.
+struct ReasoningParams {
+  bool enabled = true;
+  /// "default" or a DDC model path.
+  std::string model = "default";
+  std::size_t particles = 300;
+  std::size_t seed = 1;
+  double resample_below = 0.5;
+};
+
 /// Every stage's parameters, as one YAML file sets them (keys in resources/config/anchorlab.yaml).
 struct StageParams {
   anchoring::AnchoringSystem::Params anchoring;
@@ -30,6 +40,7 @@ struct StageParams {
   /// perception.classifier: which classifier perception runs, and its fallback.
   classification::ClassifierChoice classifier;
   ReplayParams replay;
+  ReasoningParams reasoning;
 };
 
 /// Reads every stage's parameters. Throws InputError naming the key for a wrong type, an

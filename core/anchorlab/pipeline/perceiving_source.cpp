@@ -29,6 +29,7 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
     frame.time_s = rgbd.time_s;
     frame.percepts = result.percepts;
+    frame.truth_holders = rgbd.truth.holders;
     last_frame_ = std::move(rgbd);
     last_result_ = std::move(result);
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <istream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ namespace anchorlab::pipeline {
 struct PerceptFrame {
   double time_s = 0.0;
   std::vector<anchoring::Percept> percepts;
+  /// Where the input knows it (the simulator): objects inside a cup or carried in a hand,
+  /// object id → the cup's or hand's id.
+  std::map<std::string, std::string> truth_holders;
 };
 
 /// A recorded sequence of percept frames (the `--percepts FILE.jsonl` input).

@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <set>
 #include <stdexcept>
 
 #include <anchorlab/pipeline/replay_runner.hpp>
@@ -18,17 +20,66 @@ void ReplayRunner::readAhead() {
   }
 }
 
+void ReplayRunner::setReasoner(std::shared_ptr<Reasoner> reasoner) {
+  reasoner_ = std::move(reasoner);
+  reasoner_status_ = reasoner_ ? reasoner_->description() : "none";
+}
+
+std::vector<anchoring::AnchoringEvent> ReplayRunner::reason(std::size_t frame, double time_s,
+                                                            std::vector<std::string>& warnings) {
+  std::vector<anchoring::AnchoringEvent> events;
+  if (!reasoner_) {
+    tracked_.clear();
+    return events;
+  }
+  try {
+    std::set<std::string> tracked;
+    for (const auto& [anchor_id, belief] : reasoner_->update(system_.world(), time_s)) {
+      system_.track(anchor_id, belief);
+      tracked.insert(anchor_id);
+      if (tracked_.count(anchor_id) == 0) {
+        // A tracking spell starts: the event log shows track once, not every frame.
+        anchoring::AnchoringEvent event;
+        event.frame = frame;
+        event.time_s = time_s;
+        event.action = anchoring::AnchoringAction::kTrack;
+        event.anchor_id = anchor_id;
+        events.push_back(std::move(event));
+      }
+    }
+    tracked_ = std::move(tracked);
+  } catch (const std::runtime_error& e) {
+    // A model that fails at run time must not stop anchoring: it goes on alone, visibly.
+    char when[32];
+    std::snprintf(when, sizeof when, "%.3f", time_s);
+    warnings.push_back(std::string("reasoning disabled at ") + when +
+                       " s, anchoring goes on alone: " + e.what());
+    reasoner_status_ = "disabled: " + std::string(e.what());
+    reasoner_.reset();
+    tracked_.clear();
+  }
+  return events;
+}
+
 std::shared_ptr<const Snapshot> ReplayRunner::step() {
   if (finished()) {
     throw std::logic_error("replay already finished");
   }
   const PerceptFrame frame = std::move(*ahead_);
   const anchoring::FrameDecision decision = system_.process(frame.percepts, frame.time_s);
+  std::vector<std::string> warnings;
+  std::vector<anchoring::AnchoringEvent> track_events =
+      reason(decision.frame, frame.time_s, warnings);
   ++processed_;
   last_time_s_ = frame.time_s;
   readAhead();
-  return std::make_shared<const Snapshot>(
+  auto snapshot = std::make_shared<Snapshot>(
       makeSnapshot(system_, frame.percepts, decision, source_.frameCount()));
+  snapshot->reasoner = reasoner_status_;
+  snapshot->warnings = std::move(warnings);
+  snapshot->events.insert(snapshot->events.end(), track_events.begin(), track_events.end());
+  snapshot->truth_holders = frame.truth_holders;
+  return snapshot;
 }
 
 }  // namespace anchorlab::pipeline

@@ -3,14 +3,19 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <anchorlab/anchoring/anchoring_system.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/pipeline/reasoner.hpp>
 #include <anchorlab/pipeline/snapshot.hpp>
 
 namespace anchorlab::pipeline {
 
-/// Plays a percept source through an anchoring system one frame at a time. Used by
+/// Plays a percept source through an anchoring system, and a reasoner when one is set, one
+/// frame at a time: percepts → acquire / re-acquire → the reasoner's step → track. Used by
 /// `anchorlab run` and by the GUI's worker thread. Not thread-safe; the owner's thread only.
 /// It reads one frame ahead, so it knows the next frame's time for pacing.
 class ReplayRunner {
@@ -29,14 +34,27 @@ class ReplayRunner {
 
   const PerceptSource& source() const { return source_; }
 
+  /// Couples `reasoner` (may be null: anchoring alone) from the next frame on.
+  void setReasoner(std::shared_ptr<Reasoner> reasoner);
+  /// The reasoner in use; null without one or after a model error disabled it.
+  const Reasoner* reasoner() const { return reasoner_.get(); }
+
  private:
   void readAhead();
+  /// Steps the reasoner and tracks the anchors it believes in; returns a track event for each
+  /// anchor whose tracking starts. A model error disables the reasoner with a warning.
+  std::vector<anchoring::AnchoringEvent> reason(std::size_t frame, double time_s,
+                                                std::vector<std::string>& warnings);
 
   PerceptSource& source_;
   anchoring::AnchoringSystem& system_;
   std::optional<PerceptFrame> ahead_;
   std::size_t processed_ = 0;
   double last_time_s_ = 0.0;
+  std::shared_ptr<Reasoner> reasoner_;
+  std::string reasoner_status_ = "none";
+  /// Anchors tracked after the previous frame.
+  std::set<std::string> tracked_;
 };
 
 }  // namespace anchorlab::pipeline

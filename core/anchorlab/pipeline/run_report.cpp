@@ -34,10 +34,22 @@ json anchorJson(const AnchorSummary& anchor) {
                  {"observations", anchor.observation_count},
                  {"belief", nullptr}};
   if (anchor.state == anchoring::AnchorState::kTracked && anchor.belief) {
-    result["belief"] = {{"time", anchor.belief->time_s},
-                        {"mean", vector3(anchor.belief->mean_m)},
-                        {"stddev", vector3(anchor.belief->stddev_m)},
-                        {"particles", anchor.belief->particle_count}};
+    const Eigen::Matrix3d& c = anchor.belief->covariance_m2;
+    json relations = json::array();
+    for (const anchoring::RelationBelief& relation : anchor.belief->relations) {
+      relations.push_back({{"relation", relation.relation},
+                           {"subject", relation.subject},
+                           {"object", relation.object},
+                           {"probability", relation.probability}});
+    }
+    result["belief"] = {
+        {"time", anchor.belief->time_s},
+        {"mean", vector3(anchor.belief->mean_m)},
+        {"stddev", vector3(anchor.belief->stddev_m)},
+        {"covariance", json::array({vector3(c.row(0).transpose()), vector3(c.row(1).transpose()),
+                                    vector3(c.row(2).transpose())})},
+        {"particles", anchor.belief->particle_count},
+        {"relations", std::move(relations)}};
   }
   return result;
 }
@@ -72,6 +84,8 @@ RunReportBuilder::RunReportBuilder(const PerceptSource& source)
 
 void RunReportBuilder::addFrame(const Snapshot& snapshot) {
   matcher_ = snapshot.matcher;
+  reasoner_ = snapshot.reasoner;
+  hidden_.addFrame(snapshot);
   json truth = json::object();
   for (const std::string& id : truth_ids_) {
     truth[id] = nullptr;
@@ -116,6 +130,8 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
       ++summary_.acquires;
     } else if (event.action == anchoring::AnchoringAction::kReacquire) {
       ++summary_.reacquires;
+    } else {
+      ++summary_.tracks;
     }
   }
   frames_.push_back({{"frame", snapshot.frame},
@@ -125,6 +141,7 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
                      {"anchors", std::move(anchors)}});
   ++summary_.frames;
   summary_.anchors = snapshot.anchors.size();
+  summary_.hidden_spells = hidden_.spells();
   summary_.fragmented_objects = 0;
   summary_.consistent_percepts = 0;
   for (const auto& [object, counts] : anchor_counts_of_truth_) {
@@ -149,7 +166,9 @@ json RunReportBuilder::report() const {
                   {"consistent_percepts", summary_.consistent_percepts},
                   {"reacquired_after_unseen", summary_.reacquired_after_unseen},
                   {"not_reacquired_after_unseen", summary_.not_reacquired_after_unseen},
-                  {"spurious_acquisitions", summary_.spurious_acquisitions}};
+                  {"spurious_acquisitions", summary_.spurious_acquisitions},
+                  {"tracks", summary_.tracks},
+                  {"hidden", hiddenSpellsJson(summary_.hidden_spells)}};
   return {{"schema", "anchorlab-run-report"},
           {"version", 1},
           {"anchorlab_version", versionString()},
@@ -160,8 +179,10 @@ json RunReportBuilder::report() const {
             {"frames", input_frames_},
             {"truth_ids", truth_ids_}}},
           {"matcher", matcher_},
+          {"reasoner", reasoner_},
           {"frames", frames_},
           {"events", events_},
+          {"queries", queries_},
           {"summary", std::move(summary)}};
 }
 
@@ -177,6 +198,13 @@ std::string formatSummary(const RunSummary& summary) {
          << summary.reacquired_after_unseen + summary.not_reacquired_after_unseen
          << " reappearances re-acquired, " << summary.spurious_acquisitions
          << " spurious acquisitions";
+  }
+  if (summary.tracks > 0) {
+    text << "; " << summary.tracks << " tracking spells";
+  }
+  const std::string spells = formatHiddenSpells(summary.hidden_spells);
+  if (!spells.empty()) {
+    text << "\n" << spells.substr(0, spells.size() - 1);
   }
   return text.str();
 }

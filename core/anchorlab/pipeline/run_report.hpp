@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <anchorlab/pipeline/hidden_object_log.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
 #include <anchorlab/pipeline/snapshot.hpp>
 
@@ -32,6 +33,10 @@ struct RunSummary {
   std::size_t not_reacquired_after_unseen = 0;
   /// With ground truth: acquisitions of a new anchor for an object that already had one.
   std::size_t spurious_acquisitions = 0;
+  /// Tracking spells started (the reasoner took over an anchor no longer observed).
+  std::size_t tracks = 0;
+  /// With ground truth of containment: every spell of an object hidden in a cup or hand.
+  std::vector<HiddenSpell> hidden_spells;
 };
 
 /// Builds the run report (schema resources/schemas/run-report.schema.json) frame by frame.
@@ -45,6 +50,8 @@ class RunReportBuilder {
   const RunSummary& summary() const { return summary_; }
   /// The finished report.
   nlohmann::json report() const;
+  /// The report's "queries" (`anchorlab run --query`): goal, time and answers each.
+  void setQueries(nlohmann::json queries) { queries_ = std::move(queries); }
 
  private:
   std::string input_kind_;
@@ -53,6 +60,9 @@ class RunReportBuilder {
   std::size_t input_frames_ = 0;
   std::vector<std::string> truth_ids_;
   std::string matcher_;
+  std::string reasoner_ = "none";
+  nlohmann::json queries_ = nlohmann::json::array();
+  HiddenObjectLog hidden_;
   nlohmann::json frames_ = nlohmann::json::array();
   nlohmann::json events_ = nlohmann::json::array();
   RunSummary summary_;

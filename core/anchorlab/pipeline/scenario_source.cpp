@@ -2,6 +2,7 @@
 #include <set>
 
 #include <anchorlab/pipeline/scenario_source.hpp>
+#include <anchorlab/sim/scenario_frame_source.hpp>
 
 namespace anchorlab::pipeline {
 
@@ -30,6 +31,7 @@ bool ScenarioSource::next(PerceptFrame& frame) {
   frame.time_s = time_s;
   frame.percepts =
       oracle_.segment(*last_render_, scene, time_s, player_.seed(), next_, class_labels_);
+  frame.truth_holders = sim::truthHolders(player_, time_s);
   ++next_;
   return true;
 }

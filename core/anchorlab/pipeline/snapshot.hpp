@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,13 @@ struct Snapshot {
   std::vector<anchoring::AnchoringEvent> events;
   /// The matcher in use (Matcher::description()).
   std::string matcher;
+  /// The reasoner in use (Reasoner::description()), "none", or "disabled: …" after a model
+  /// error.
+  std::string reasoner = "none";
+  /// Problems of this frame worth a warning (e.g. the reasoner disabled by a model error).
+  std::vector<std::string> warnings;
+  /// Where the input knows it: objects inside a cup or carried in a hand, object id → holder.
+  std::map<std::string, std::string> truth_holders;
 };
 
 /// The snapshot of the system right after it processed `decision` from `percepts`.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct FrameTruth {
   std::vector<double> visible_fraction;
   /// Per object: its class label.
   std::vector<std::string> class_labels;
+  /// Objects inside a cup or carried in a hand: object id → the cup's or hand's id.
+  std::map<std::string, std::string> holders;
 
   bool empty() const { return object_ids.empty(); }
 };

@@ -31,6 +31,21 @@ void ScenarioFrameSource::renderFrame(std::size_t index, sensing::RgbdFrame& fra
   const double time_s = player_.frameTime(index);
   const Scene scene = player_.sceneAt(time_s);
   frame = toRgbdFrame(renderer_.render(scene, player_.seed(), index), scene, time_s);
+  frame.truth.holders = truthHolders(player_, time_s);
+}
+
+std::map<std::string, std::string> truthHolders(const ScenarioPlayer& player, double time_s) {
+  std::map<std::string, std::string> holders;
+  for (const ScenarioObject& object : player.scenario().objects) {
+    std::string holder = player.containerOf(object.id, time_s);
+    if (holder.empty()) {
+      holder = player.carrierOf(object.id, time_s);
+    }
+    if (!holder.empty()) {
+      holders[object.id] = holder;
+    }
+  }
+  return holders;
 }
 
 sensing::RgbdFrame toRgbdFrame(const RenderedFrame& rendered, const Scene& scene, double time_s) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 
 #include <anchorlab/sensing/frame_source.hpp>
@@ -40,5 +41,9 @@ class ScenarioFrameSource : public sensing::FrameSource {
 
 /// The frame fields of a rendered frame (images shared, not copied) with the truth of `scene`.
 sensing::RgbdFrame toRgbdFrame(const RenderedFrame& rendered, const Scene& scene, double time_s);
+
+/// The scenario's truth at `time_s` of which objects are inside a cup or carried in a hand:
+/// object id → the cup's or hand's id.
+std::map<std::string, std::string> truthHolders(const ScenarioPlayer& player, double time_s);
 
 }  // namespace anchorlab::sim

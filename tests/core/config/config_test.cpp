@@ -56,7 +56,8 @@ TEST(Config, UserFileOverridesSomeKeys) {
 TEST(Config, UnknownKeyIsNamed) {
   EXPECT_EQ(errorOf("matching:\n  rule:\n    treshold: 0.7\n"),
             "user.yaml: unknown key 'matching.rule.treshold'");
-  EXPECT_EQ(errorOf("reasoning:\n  x: 1\n"), "user.yaml: unknown key 'reasoning'");
+  EXPECT_EQ(errorOf("reasoning:\n  x: 1\n"), "user.yaml: unknown key 'reasoning.x'");
+  EXPECT_EQ(errorOf("reasonin:\n  x: 1\n"), "user.yaml: unknown key 'reasonin'");
   EXPECT_EQ(errorOf("simulation:\n  oracle:\n    min_pixel: 3\n"),
             "user.yaml: unknown key 'simulation.oracle.min_pixel'");
   EXPECT_EQ(errorOf("matching:\n  rule:\n    weights: {colour: 1}\n"),

@@ -1,0 +1,48 @@
+#include "reasoning_inputs.hpp"
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/pipeline/ddc_reasoner.hpp>
+
+namespace anchorlab::app {
+
+void addReasoningOptions(QCommandLineParser& parser) {
+  parser.addOption(
+      {"no-reasoning", "Anchoring alone: no DDC reasoner, so nothing is tracked while unseen."});
+  parser.addOption({"reasoning-model",
+                    "The DDC model of the reasoner (models/README.md); default: "
+                    "reasoning.model of the configuration (the shipped shell-game model).",
+                    "FILE.pl"});
+  parser.addOption({"particles", "Particles of the reasoner; default: reasoning.particles.", "N"});
+}
+
+std::shared_ptr<pipeline::Reasoner> reasonerFrom(const QCommandLineParser& parser,
+                                                 const config::ReasoningParams& params) {
+  if (parser.isSet("no-reasoning") || !params.enabled) {
+    if (parser.isSet("reasoning-model") || parser.isSet("particles")) {
+      throw InputError("--reasoning-model and --particles need the reasoner, which is off");
+    }
+    return nullptr;
+  }
+  pipeline::DdcReasoner::Params reasoner;
+  const std::string model = parser.isSet("reasoning-model")
+                                ? parser.value("reasoning-model").toStdString()
+                                : params.model;
+  if (model != "default") {
+    reasoner.model = model;
+  }
+  reasoner.filter.particles = params.particles;
+  if (parser.isSet("particles")) {
+    bool ok = false;
+    const qulonglong particles = parser.value("particles").toULongLong(&ok);
+    if (!ok || particles < 1) {
+      throw InputError("--particles: expected a whole number ≥ 1, got '" +
+                       parser.value("particles").toStdString() + "'");
+    }
+    reasoner.filter.particles = particles;
+  }
+  reasoner.filter.seed = params.seed;
+  reasoner.filter.resample_below = params.resample_below;
+  return std::make_shared<pipeline::DdcReasoner>(reasoner);
+}
+
+}  // namespace anchorlab::app
