@@ -22,6 +22,7 @@
 %   Particles empty particles of equal weight; the random generator seeded with Seed.
 ddc_init(Model, N, Seed) :-
     ddc_seed(Seed),
+    build_tables(Model),
     empty_assoc(Empty),
     W is 1 / N,
     length(Ps, N),
@@ -40,7 +41,12 @@ ddc_ess(Model, ESS) :-
 ddc_step(Model, Evidence, Options) :-
     option_value(Options, resample_below(Fraction), 0.5),
     nb_getval(Model, filter(Ps, T)),
-    maplist(step_particle(Model, Evidence), Ps, Weighted),
+    ensure_tables(Model),
+    Model:'$ddc_patterns'(Patterns),
+    % The evidence is the same for every particle: one assoc for all of them.
+    empty_assoc(Empty),
+    give_evidence(Evidence, Empty, Ev),
+    step_particles(Ps, Model, Patterns, Evidence, Ev, Weighted),
     normalise(Weighted, Normal),
     length(Normal, N),
     sum_squared_weights(Normal, 0.0, Sq),
@@ -55,26 +61,77 @@ ddc_step(Model, Evidence, Options) :-
 option_value(Options, Option, Default) :-
     (   memberchk(Option, Options) -> true ; arg(1, Option, Default) ).
 
+% Per-model clause tables, asserted into the model's own module so that SWI-Prolog indexes
+% them on the head (the per-particle path used to scan every ddc_clause/6 of the model for each
+% lookup). ddc_load_model/3 abolishes the model module's predicates, so a reloaded model gets
+% new tables at its next init or step.
+%   '$ddc_trans'(Head, Dist, Body)   transition and transition_det clauses, in file order
+%   '$ddc_static'(Head, Dist, Body)  static clauses
+%   '$ddc_sdet'(Head, Body)          static_det clauses
+%   '$ddc_patterns'(Patterns)        one most general head per functor a transition clause
+%                                    defines (observations excepted), in order of first clause
+ensure_tables(Model) :-
+    (   catch(Model:'$ddc_patterns'(_), error(existence_error(_, _), _), fail)
+    ->  true
+    ;   build_tables(Model)
+    ).
+
+build_tables(Model) :-
+    Tables = ['$ddc_trans'/3, '$ddc_static'/3, '$ddc_sdet'/2, '$ddc_patterns'/1],
+    forall(member(Name/Arity, Tables),
+           ( functor(H, Name, Arity), dynamic(Model:Name/Arity), retractall(Model:H) )),
+    forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
+           table_clause(Kind, Model, Head, Dist, Body)),
+    findall(P, ( ddc_clause(Model, Kind, Head, _, _, _), memberchk(Kind, [transition, transition_det]),
+                 Head \= observation(_),
+                 functor(Head, Name, Arity), functor(P, Name, Arity) ),
+            Ps0),
+    unique_variants(Ps0, [], Patterns),
+    assertz(Model:'$ddc_patterns'(Patterns)).
+
+table_clause(transition, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(Head, Dist, Body)).
+table_clause(transition_det, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(Head, Dist, Body)).
+table_clause(static, Model, Head, Dist, Body) :- assertz(Model:'$ddc_static'(Head, Dist, Body)).
+table_clause(static_det, Model, Head, _, Body) :- assertz(Model:'$ddc_sdet'(Head, Body)).
+
+unique_variants([], Acc, Out) :- reverse(Acc, Out).
+unique_variants([P|Ps], Acc, Out) :-
+    (   member(Q, Acc), Q =@= P -> Acc1 = Acc ; Acc1 = [P|Acc] ),
+    unique_variants(Ps, Acc1, Out).
+
+step_particles([], _, _, _, _, []).
+step_particles([P|Ps], Model, Patterns, Evidence, Ev, [Q|Qs]) :-
+    step_particle(Model, Patterns, Evidence, Ev, P, Q),
+    step_particles(Ps, Model, Patterns, Evidence, Ev, Qs).
+
 % One particle: the next state, and its weight times the likelihood of the evidence.
-step_particle(Model, Evidence, W-Now, W1-Next) :-
-    % Static variables keep their values; the evidence is given at t+1.
+% The evaluation context ctx(Model, Now, Next, Kept, Evidence) is passed down, not a global:
+% Now is the particle's state at t; Next a trie of what is sampled at t+1 (non-backtrackable
+% like the nb_setval it replaces, but each write copies only the new entry); Kept the assoc
+% whose static(_) entries the state keeps (Now), Evidence the step's observations. The state at
+% t+1 is Kept's statics, the evidence and the trie, without the observations.
+step_particle(Model, Patterns, Evidence, Ev, W-Now, W1-Next) :-
+    trie_new(Trie),
+    Ctx = ctx(Model, Now, Trie, Now, Ev),
+    define_patterns(Patterns, Ctx),
+    % What the likelihoods' bodies sample is not part of the state (as before).
+    findall(K-V, trie_gen(Trie, K, V), Defined),
+    likelihoods(Evidence, Ctx, W, W1),
+    trie_destroy(Trie),
+    next_state(Now, Defined, Next).
+
+define_patterns([], _).
+define_patterns([Head|Heads], Ctx) :-
+    forall(define_next(Ctx, Head), true),
+    define_patterns(Heads, Ctx).
+
+next_state(Now, Defined, Next) :-
     assoc_to_list(Now, NowList),
     statics(NowList, Statics),
-    list_to_assoc(Statics, Kept),
-    give_evidence(Evidence, Kept, Given),
-    nb_setval(ddc_context, context(Model, Now, Given)),
-    forall(ddc_clause(Model, Kind, Head, _, _, _),
-           ( memberchk(Kind, [transition, transition_det]), Head \= observation(_)
-           -> forall(define_next(Model, Head), true)
-           ;  true )),
-    nb_getval(ddc_context, context(_, _, Next0)),
-    foldl(likelihood(Model), Evidence, W, W1),
-    remove_observations(Next0, Next).
-
-remove_observations(A0, A) :-
-    assoc_to_list(A0, L0),
-    without_observations(L0, L),
-    list_to_assoc(L, A).
+    without_observations(Defined, New),
+    append(Statics, New, All),
+    msort(All, Sorted),
+    list_to_assoc(Sorted, Next).
 
 % Named helpers, not lambdas, on the per-particle path: an autoloaded lambda copies its term
 % on every call.
@@ -105,83 +162,125 @@ scale_weights([W-S|Rest], Total, [W1-S|Out]) :- W1 is W / Total, scale_weights(R
 set_weights([], _, []).
 set_weights([_-S|Rest], W, [W-S|Out]) :- set_weights(Rest, W, Out).
 
-likelihood(Model, (observation(O) ~= V), W0, W) :-
-    (   clause_for(Model, observation(O), Dist, Body), holds(Model, Body)
+likelihoods([], _, W, W).
+likelihoods([E|Es], Ctx, W0, W) :-
+    likelihood(E, Ctx, W0, W1),
+    likelihoods(Es, Ctx, W1, W).
+
+likelihood((observation(O) ~= V), Ctx, W0, W) :-
+    arg(1, Ctx, Model),
+    (   Model:'$ddc_trans'(observation(O), Dist, Body), holds(Body, Ctx)
     ->  ddc_density(Dist, V, P),
         W is W0 * P
     ;   W = W0  % no clause defines this observation here: it says nothing of the particle
     ).
 
-clause_for(Model, Head, Dist, Body) :-
-    ddc_clause(Model, Kind, Head, Dist, Body, _),
-    memberchk(Kind, [transition, transition_det]).
-
 % Every ground instance of Head whose clause body holds gets its value at t+1.
-define_next(Model, Head) :-
-    clause_for(Model, Head, Dist, Body),
-    holds(Model, Body),
+define_next(Ctx, Head) :-
+    arg(1, Ctx, Model),
+    Model:'$ddc_trans'(Head, Dist, Body),
+    holds(Body, Ctx),
     ground(Head),
-    ensure_next(Model, Head, Dist).
+    ensure_next(Ctx, Head, Dist).
 
-ensure_next(_Model, Head, Dist) :-
-    nb_getval(ddc_context, context(M, Now, Next)),
-    (   get_assoc(Head, Next, _)
+ensure_next(Ctx, Head, Dist) :-
+    (   next_entry(Ctx, Head, _)
     ->  true
     ;   ( Dist == none -> Value = true ; ddc_sample(Dist, Value) ),
-        put_assoc(Head, Next, Value, Next1),
-        nb_setval(ddc_context, context(M, Now, Next1))
+        arg(3, Ctx, Trie),
+        trie_insert(Trie, Head, Value)
     ).
+
+% The value of ground Key at t+1 if it has one: sampled, given as evidence, or a kept static.
+% The three hold distinct keys: a key is only sampled when none of them has it.
+next_entry(ctx(_, _, Trie, Kept, Ev), Key, Value) :-
+    (   trie_lookup(Trie, Key, V0)
+    ->  Value = V0
+    ;   Key = observation(_)
+    ->  get_assoc(Key, Ev, V0), Value = V0
+    ;   Key = static(_)
+    ->  get_assoc(Key, Kept, V0), Value = V0
+    ).
+
+% Every Key-Value at t+1 unifying with non-ground Key, in the standard order of the keys (the
+% order gen_assoc/3 gave when the state at t+1 was one assoc).
+next_entries(ctx(_, _, Trie, Kept, Ev), Key, Pairs) :-
+    findall(Key-V, trie_gen(Trie, Key, V), Sampled),
+    (   \+ Key \= observation(_)
+    ->  findall(Key-V, gen_assoc(Key, Ev, V), Given)
+    ;   Given = []
+    ),
+    (   \+ Key \= static(_)
+    ->  findall(K-V, ( gen_assoc(K, Kept, V), K = static(_), K = Key ), Statics)
+    ;   Statics = []
+    ),
+    append([Sampled, Given, Statics], All),
+    msort(All, Pairs).
 
 % The value of Head at t+1: sampled now if a clause defines it and it is not sampled yet.
-next_value(Model, Head, Value) :-
-    nb_getval(ddc_context, context(_, _, Next)),
-    (   ground(Head), get_assoc(Head, Next, Value0)
-    ->  Value = Value0
-    ;   ground(Head)
-    ->  once(( clause_for(Model, Head, Dist, Body), holds(Model, Body) )),
-        ensure_next(Model, Head, Dist),
-        nb_getval(ddc_context, context(_, _, Next1)),
-        get_assoc(Head, Next1, Value)
-    ;   forall(define_next(Model, Head), true),
-        nb_getval(ddc_context, context(_, _, Next2)),
-        gen_assoc(Head, Next2, Value)
+next_value(Ctx, Head, Value) :-
+    (   ground(Head)
+    ->  (   next_entry(Ctx, Head, Value0)
+        ->  Value = Value0
+        ;   arg(1, Ctx, Model),
+            once(( Model:'$ddc_trans'(Head, Dist, Body), holds(Body, Ctx) )),
+            ensure_next(Ctx, Head, Dist),
+            next_entry(Ctx, Head, Value)
+        )
+    ;   forall(define_next(Ctx, Head), true),
+        next_entries(Ctx, Head, Pairs),
+        member(Head-Value, Pairs)
     ).
 
-now_value(Head, Value) :-
-    nb_getval(ddc_context, context(_, Now, _)),
+now_value(Ctx, Head, Value) :-
+    arg(2, Ctx, Now),
     (   ground(Head) -> get_assoc(Head, Now, Value) ; gen_assoc(Head, Now, Value) ).
 
-%!  holds(+Model, +Body) is nondet.
-%   Body evaluated in the particle of ddc_context.
-holds(_, true) :- !.
-holds(M, (A, B)) :- !, holds(M, A), holds(M, B).
-holds(M, (A ; B)) :- !, ( holds(M, A) ; holds(M, B) ).
-holds(M, (C -> T ; E)) :- !, ( holds(M, C) -> holds(M, T) ; holds(M, E) ).
-holds(M, \+ A) :- !, \+ holds(M, A).
-holds(M, findall_forward(T, G, L)) :- !, findall(T, holds(M, G), L).
-holds(M, (X:(t+1) ~= V)) :- !, next_value(M, X, V).
-holds(_, (X:t ~= V)) :- !, now_value(X, V).
-holds(_, (current(X) ~= V)) :- !, now_value(X, V).
-holds(M, X:(t+1)) :- !, next_value(M, X, true).
-holds(_, X:t) :- !, now_value(X, true).
-holds(_, (observation(O) ~= V)) :- !,
-    nb_getval(ddc_context, context(_, _, Next)),
-    (   ground(O) -> get_assoc(observation(O), Next, V) ; gen_assoc(observation(O), Next, V) ).
-holds(M, (X ~= V)) :- !, static_value(M, X, V).
-holds(M, G) :- \+ \+ ddc_clause(M, static_det, G, _, _, _), !,
-    ddc_clause(M, static_det, G, none, Body, _),
-    holds(M, Body).
-holds(M, G) :- call(M:G).
+% observation(O) ~= V in a body: the evidence (or an observation a body sampled at t+1).
+observation_value(Ctx, O, V) :-
+    Key = observation(O),
+    (   ground(O)
+    ->  next_entry(Ctx, Key, V0), V = V0
+    ;   arg(3, Ctx, Trie),
+        (   trie_gen(Trie, Key, _)
+        ->  next_entries(Ctx, Key, Pairs),
+            member(Key-V, Pairs)
+        ;   arg(5, Ctx, Ev),
+            gen_assoc(Key, Ev, V)
+        )
+    ).
+
+%!  holds(+Body, +Ctx) is nondet.
+%   Body evaluated in the particle of Ctx. The clause order is the meaning: (A ; B) comes
+%   before (C -> T ; E), so an if-then-else in a body is the disjunction of C -> T, called as
+%   plain Prolog in the model's module, and E (kept as it was).
+holds(true, _) :- !.
+holds((A, B), C) :- !, holds(A, C), holds(B, C).
+holds((A ; B), C) :- !, ( holds(A, C) ; holds(B, C) ).
+holds((Co -> T ; E), C) :- !, ( holds(Co, C) -> holds(T, C) ; holds(E, C) ).
+holds(\+ A, C) :- !, \+ holds(A, C).
+holds(findall_forward(T, G, L), C) :- !, findall(T, holds(G, C), L).
+holds((X:(t+1) ~= V), C) :- !, next_value(C, X, V).
+holds((X:t ~= V), C) :- !, now_value(C, X, V).
+holds((current(X) ~= V), C) :- !, now_value(C, X, V).
+holds(X:(t+1), C) :- !, next_value(C, X, true).
+holds(X:t, C) :- !, now_value(C, X, true).
+holds((observation(O) ~= V), C) :- !, observation_value(C, O, V).
+holds((X ~= V), C) :- !, static_value(C, X, V).
+holds(G, C) :- arg(1, C, M), \+ \+ M:'$ddc_sdet'(G, _), !,
+    M:'$ddc_sdet'(G, Body),
+    holds(Body, C).
+holds(G, C) :- arg(1, C, M), call(M:G).
 
 % A static random variable, sampled once per particle, kept under static(X) in its state.
-static_value(M, X, V) :-
-    nb_getval(ddc_context, context(Model, Now, Next)),
-    (   get_assoc(static(X), Now, V0) -> V = V0
-    ;   get_assoc(static(X), Next, V0) -> V = V0
-    ;   ddc_clause(M, static, X, Dist, Body, _), holds(M, Body)
+static_value(Ctx, X, V) :-
+    Ctx = ctx(M, Now, Trie, _, _),
+    Key = static(X),
+    (   get_assoc(Key, Now, V0) -> V = V0
+    ;   trie_lookup(Trie, Key, V0) -> V = V0
+    ;   M:'$ddc_static'(X, Dist, Body), holds(Body, Ctx)
     ->  ddc_sample(Dist, V0),
-        put_assoc(static(X), Next, V0, Next1),
-        nb_setval(ddc_context, context(Model, Now, Next1)),
+        trie_insert(Trie, static(X), V0),
         V = V0
     ).
 
@@ -215,21 +314,26 @@ resample([Wi-S|Rest], Cum, U, K, W, Out) :-
 %   particles, its probability the weight of the particles where it holds.
 ddc_query(Model, Goal, Answers) :-
     nb_getval(Model, filter(Ps, _)),
+    ensure_tables(Model),
     empty_assoc(Empty),
     findall(Goal-W,
             ( member(W-S, Ps),
-              nb_setval(ddc_context, context(Model, S, Empty)),
-              query_holds(Model, Goal) ),
+              query_particle(Model, S, Empty, Goal) ),
             Pairs),
     msort(Pairs, Sorted),
     group_pairs_by_key(Sorted, Grouped),
     maplist([G-Ws, G-P]>>sum_list(Ws, P), Grouped, Answers).
 
-query_holds(M, current(X) ~= V) :- !, holds(M, (X:t ~= V)).
-query_holds(M, current(G)) :- !, holds(M, G:t).
-query_holds(M, (X ~= V)) :- !, holds(M, (X:t ~= V)).
-query_holds(M, G) :- \+ \+ ddc_clause(M, static_det, G, _, _, _), !, holds(M, G).
-query_holds(M, G) :- holds(M, G:t).
+% A query sees the particle's state at t and an empty t+1 (nothing kept, no evidence).
+query_particle(Model, S, Empty, Goal) :-
+    trie_new(Trie),
+    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty)).
+
+query_holds(current(X) ~= V, C) :- !, holds((X:t ~= V), C).
+query_holds(current(G), C) :- !, holds(G:t, C).
+query_holds((X ~= V), C) :- !, holds((X:t ~= V), C).
+query_holds(G, C) :- arg(1, C, M), \+ \+ M:'$ddc_sdet'(G, _), !, holds(G, C).
+query_holds(G, C) :- holds(G:t, C).
 
 %!  ddc_relations(+Model, +Subject, -Answers) is det.
 %   Answers: Fact-Probability for every binary fact Name(Subject, Other) true in the current
