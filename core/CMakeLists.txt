@@ -188,6 +188,7 @@ add_library(anchorlab_reasoning STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp
   anchorlab/reasoning/builtin_models.cpp
   anchorlab/reasoning/prolog_engine.cpp
-  anchorlab/reasoning/ddc_filter.cpp)
+  anchorlab/reasoning/ddc_filter.cpp
+  anchorlab/reasoning/ddc_foreign.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
                       anchorlab_warnings)

@@ -55,7 +55,7 @@ gtest_discover_tests(anchorlab_cloud_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 
 # The embedded SWI-Prolog in its own executable: one Prolog runtime per process.
 add_executable(anchorlab_reasoning_tests reasoning/prolog_engine_test.cpp reasoning/ddc_model_test.cpp
-  reasoning/ddc_distributions_test.cpp reasoning/ddc_filter_test.cpp)
+  reasoning/ddc_distributions_test.cpp reasoning/ddc_filter_test.cpp reasoning/ddc_foreign_test.cpp)
 target_link_libraries(anchorlab_reasoning_tests PRIVATE anchorlab_reasoning GTest::gtest_main
                       anchorlab_warnings)
 gtest_discover_tests(anchorlab_reasoning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

@@ -15,7 +15,26 @@
 :- use_module(library(apply)).
 
 %!  ddc_seed(+Seed) is det.
-ddc_seed(Seed) :- set_random(seed(Seed)).
+%   Seeds SWI-Prolog's generator, and from its first draw the foreign one of the multivariate
+%   gaussian, so that one seed repeats every draw.
+ddc_seed(Seed) :-
+    set_random(seed(Seed)),
+    foreign_seed.
+
+% The multivariate gaussian in C++ (reasoning/ddc_foreign.cpp) when anchorlab registered it,
+% else (a plain swipl) in Prolog below. It was half of a filter step in Prolog. The foreign
+% predicates fail on malformed arguments, and the Prolog definitions then raise the errors.
+:- if(current_predicate(ddc_foreign:ddc_mvn_seed/1)).
+foreign_seed :-
+    S is random(1 << 62),
+    ddc_foreign:ddc_mvn_seed(S).
+mvn_sample(Mean, Cov, V) :- ddc_foreign:ddc_mvn_sample(Mean, Cov, V).
+mvn_density(Mean, Cov, X, P) :- ddc_foreign:ddc_mvn_density(Mean, Cov, X, P).
+:- else.
+foreign_seed.
+mvn_sample(_, _, _) :- fail.
+mvn_density(_, _, _, _) :- fail.
+:- endif.
 
 %!  ddc_sample(+Distribution, -Value) is det.
 %   Throws domain_error(ddc_distribution, D) for a malformed distribution.
@@ -35,6 +54,8 @@ ddc_sample(gaussian(Mean, Var), V) :- number(Mean), !,
     must(Var >= 0, gaussian(Mean, Var)),
     standard_normal(Z),
     V is Mean + sqrt(Var) * Z.
+ddc_sample(gaussian(Mean, Cov), V) :- is_list(Mean), mvn_sample(Mean, Cov, V0), !,
+    V = V0.
 ddc_sample(gaussian(Mean, Cov), V) :- is_list(Mean), !,
     cholesky_of(Mean, Cov, L),
     normals(Mean, Zs),
@@ -66,6 +87,8 @@ ddc_density(uniform(Values), X, P) :- !,
 ddc_density(gaussian(Mean, Var), X, P) :- number(Mean), !,
     must(Var > 0, gaussian(Mean, Var)),
     P is exp(-((X - Mean)**2) / (2 * Var)) / sqrt(2 * pi * Var).
+ddc_density(gaussian(Mean, Cov), X, P) :- is_list(Mean), mvn_density(Mean, Cov, X, P0), !,
+    P = P0.
 ddc_density(gaussian(Mean, Cov), X, P) :- is_list(Mean), !,
     cholesky_of(Mean, Cov, L),
     subtract_lists(X, Mean, Diff),

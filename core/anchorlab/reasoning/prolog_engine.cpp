@@ -4,6 +4,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/reasoning/builtin_models.hpp>
+#include <anchorlab/reasoning/ddc_foreign.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
 namespace anchorlab::reasoning {
@@ -79,6 +80,8 @@ PrologEngine::PrologEngine() {
         "embedded Prolog: SWI-Prolog did not start (is swi-prolog-core "
         "installed?)");
   }
+  // Before ddc_distributions.pl loads: it uses the foreign predicates when they exist.
+  registerDdcForeign();
   // In dependency order: the filter imports from the model reader and the distributions.
   const std::pair<const char*, const char*> modules[] = {
       {"anchorlab_bootstrap", detail::kPrologBootstrapText},
