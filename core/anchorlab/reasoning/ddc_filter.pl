@@ -43,10 +43,11 @@ ddc_step(Model, Evidence, Options) :-
     nb_getval(Model, filter(Ps, T)),
     ensure_tables(Model),
     Model:'$ddc_patterns'(Patterns),
+    Model:'$ddc_keeps_statics'(Keeps),
     % The evidence is the same for every particle: one assoc for all of them.
     empty_assoc(Empty),
     give_evidence(Evidence, Empty, Ev),
-    step_particles(Ps, Model, Patterns, Evidence, Ev, Weighted),
+    step_particles(Ps, step(Model, Patterns, Evidence, Ev, Keeps), Weighted),
     normalise(Weighted, Normal),
     length(Normal, N),
     sum_squared_weights(Normal, 0.0, Sq),
@@ -70,6 +71,7 @@ option_value(Options, Option, Default) :-
 %   '$ddc_sdet'(Head, Body)          static_det clauses
 %   '$ddc_patterns'(Patterns)        one most general head per functor a transition clause
 %                                    defines (observations excepted), in order of first clause
+%   '$ddc_keeps_statics'(Bool)       whether a state can hold static(_) keys
 ensure_tables(Model) :-
     (   catch(Model:'$ddc_patterns'(_), error(existence_error(_, _), _), fail)
     ->  true
@@ -77,7 +79,8 @@ ensure_tables(Model) :-
     ).
 
 build_tables(Model) :-
-    Tables = ['$ddc_trans'/3, '$ddc_static'/3, '$ddc_sdet'/2, '$ddc_patterns'/1],
+    Tables = ['$ddc_trans'/3, '$ddc_static'/3, '$ddc_sdet'/2, '$ddc_patterns'/1,
+              '$ddc_keeps_statics'/1],
     forall(member(Name/Arity, Tables),
            ( functor(H, Name, Arity), dynamic(Model:Name/Arity), retractall(Model:H) )),
     forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
@@ -87,7 +90,16 @@ build_tables(Model) :-
                  functor(Head, Name, Arity), functor(P, Name, Arity) ),
             Ps0),
     unique_variants(Ps0, [], Patterns),
-    assertz(Model:'$ddc_patterns'(Patterns)).
+    assertz(Model:'$ddc_patterns'(Patterns)),
+    % A state holds static(_) keys only from a static clause (or a transition clause whose head
+    % unifies with static(_)).
+    (   (   ddc_clause(Model, static, _, _, _, _)
+        ;   ddc_clause(Model, Kind, static(_), _, _, _), memberchk(Kind, [transition, transition_det])
+        )
+    ->  Keeps = true
+    ;   Keeps = false
+    ),
+    assertz(Model:'$ddc_keeps_statics'(Keeps)).
 
 table_clause(transition, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(Head, Dist, Body)).
 table_clause(transition_det, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(Head, Dist, Body)).
@@ -99,10 +111,10 @@ unique_variants([P|Ps], Acc, Out) :-
     (   member(Q, Acc), Q =@= P -> Acc1 = Acc ; Acc1 = [P|Acc] ),
     unique_variants(Ps, Acc1, Out).
 
-step_particles([], _, _, _, _, []).
-step_particles([P|Ps], Model, Patterns, Evidence, Ev, [Q|Qs]) :-
-    step_particle(Model, Patterns, Evidence, Ev, P, Q),
-    step_particles(Ps, Model, Patterns, Evidence, Ev, Qs).
+step_particles([], _, []).
+step_particles([P|Ps], Step, [Q|Qs]) :-
+    step_particle(Step, P, Q),
+    step_particles(Ps, Step, Qs).
 
 % One particle: the next state, and its weight times the likelihood of the evidence.
 % The evaluation context ctx(Model, Now, Next, Kept, Evidence) is passed down, not a global:
@@ -110,26 +122,34 @@ step_particles([P|Ps], Model, Patterns, Evidence, Ev, [Q|Qs]) :-
 % like the nb_setval it replaces, but each write copies only the new entry); Kept the assoc
 % whose static(_) entries the state keeps (Now), Evidence the step's observations. The state at
 % t+1 is Kept's statics, the evidence and the trie, without the observations.
-step_particle(Model, Patterns, Evidence, Ev, W-Now, W1-Next) :-
+step_particle(step(Model, Patterns, Evidence, Ev, Keeps), W-Now, W1-Next) :-
     trie_new(Trie),
     Ctx = ctx(Model, Now, Trie, Now, Ev),
     define_patterns(Patterns, Ctx),
     % What the likelihoods' bodies sample is not part of the state (as before).
-    findall(K-V, trie_gen(Trie, K, V), Defined),
+    findall(K-V, trie_gen(Trie, K, V), Defined0),
+    (   trie_gen(Trie, observation(_), _)
+    ->  without_observations(Defined0, Defined)
+    ;   Defined = Defined0
+    ),
     likelihoods(Evidence, Ctx, W, W1),
     trie_destroy(Trie),
-    next_state(Now, Defined, Next).
+    next_state(Keeps, Now, Defined, Next).
 
 define_patterns([], _).
 define_patterns([Head|Heads], Ctx) :-
     forall(define_next(Ctx, Head), true),
     define_patterns(Heads, Ctx).
 
-next_state(Now, Defined, Next) :-
-    assoc_to_list(Now, NowList),
-    statics(NowList, Statics),
-    without_observations(Defined, New),
-    append(Statics, New, All),
+% Statics are kept only if the model can have any: the walk over the whole old state was a
+% tenth of a step.
+next_state(Keeps, Now, Defined, Next) :-
+    (   Keeps == true
+    ->  assoc_to_list(Now, NowList),
+        statics(NowList, Statics),
+        append(Statics, Defined, All)
+    ;   All = Defined
+    ),
     msort(All, Sorted),
     list_to_assoc(Sorted, Next).
 
