@@ -25,3 +25,5 @@ target_link_libraries(anchorlab_perception_bench PRIVATE anchorlab_cloud benchma
 add_executable(anchorlab_ddc_bench ddc_bench.cpp)
 target_link_libraries(anchorlab_ddc_bench PRIVATE anchorlab_reasoning benchmark::benchmark
                       anchorlab_warnings)
+# The shell-game case loads models/reasoning/shell-game.pl from the source tree.
+target_compile_definitions(anchorlab_ddc_bench PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

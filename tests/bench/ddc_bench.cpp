@@ -1,6 +1,9 @@
 // DDC particle filter step time (issue 5) against particles (100, 1 000, 10 000) and tracked
 // objects (4, 10, 20), one core: every object a 3-D random walk observed with noise, half of
 // them observed each step. Target: 1 000 particles with 10 objects ≤ 33 ms a step (30 Hz).
+// shellGame: the shipped models/reasoning/shell-game.pl with the evidence the application sends
+// (4, 10, 20 anchors: half cups, always seen and sliding; the rest blocks, first seen next to a
+// cup, then every other block hidden under its cup).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +57,63 @@ void step(benchmark::State& state) {
 }
 
 BENCHMARK(step)
+    ->ArgsProduct({{100, 1000, 10000}, {4, 10, 20}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
+std::string point(double x, double y, double z) {
+  return "[" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + "]";
+}
+
+// The evidence of frame `frame` for `anchors` anchors, as the application words it: cups
+// ('cup-1', ...) at 0.25 m from each other, sliding 1 mm a frame; block i starts 3 cm from cup
+// i (mod the cups); from frame 2 the odd blocks are unseen (under their cups), the even ones
+// stay in view.
+std::vector<std::string> shellGameEvidence(int anchors, int frame) {
+  const int cups = anchors / 2;
+  std::vector<std::string> evidence;
+  for (int c = 0; c < cups; ++c) {
+    const std::string cup = DdcFilter::atom("cup-" + std::to_string(c + 1));
+    evidence.push_back("observation(pos(" + cup +
+                       ")) ~= " + point(0.25 * c + 0.001 * frame, 0.0, 0.05));
+    evidence.push_back("observation(attributes(" + cup +
+                       ")) ~= attributes(cup, red, [0.08, 0.08, 0.1])");
+  }
+  for (int b = 0; b < anchors - cups; ++b) {
+    const std::string block = DdcFilter::atom("block-" + std::to_string(b + 1));
+    if (b % 2 == 0 && frame >= 2) {
+      evidence.push_back("observation(unseen(" + block + ")) ~= true");
+    } else {
+      const int c = b % cups;
+      evidence.push_back("observation(pos(" + block + ")) ~= " +
+                         point(0.25 * c + 0.03 + (b % 2 == 0 ? 0.001 * frame : 0.0), 0.02, 0.02));
+      evidence.push_back("observation(attributes(" + block +
+                         ")) ~= attributes(block, blue, [0.04, 0.04, 0.04])");
+    }
+  }
+  return evidence;
+}
+
+void shellGame(benchmark::State& state) {
+  const auto particles = static_cast<std::size_t>(state.range(0));
+  const int anchors = static_cast<int>(state.range(1));
+  DdcFilter filter(std::string(ANCHORLAB_SOURCE_DIR) + "/models/reasoning/shell-game.pl",
+                   {particles, 1, 0.5});
+  // Seen, seen, then hidden: every clause of the model has had its first use.
+  int frame = 0;
+  for (; frame < 3; ++frame) {
+    filter.step(shellGameEvidence(anchors, frame));
+  }
+  for (auto _ : state) {
+    filter.step(shellGameEvidence(anchors, frame++));
+  }
+  state.counters["particles"] = static_cast<double>(particles);
+  state.counters["anchors"] = anchors;
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(shellGame)
     ->ArgsProduct({{100, 1000, 10000}, {4, 10, 20}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
