@@ -117,14 +117,17 @@ step_particles([P|Ps], Step, [Q|Qs]) :-
     step_particles(Ps, Step, Qs).
 
 % One particle: the next state, and its weight times the likelihood of the evidence.
-% The evaluation context ctx(Model, Now, Next, Kept, Evidence) is passed down, not a global:
-% Now is the particle's state at t; Next a trie of what is sampled at t+1 (non-backtrackable
-% like the nb_setval it replaces, but each write copies only the new entry); Kept the assoc
-% whose static(_) entries the state keeps (Now), Evidence the step's observations. The state at
-% t+1 is Kept's statics, the evidence and the trie, without the observations.
+% The evaluation context ctx(Model, Now, Next, Kept, Evidence, Gen, Memo) is passed down, not a
+% global: Now is the particle's state at t; Next a trie of what is sampled at t+1
+% (non-backtrackable like the nb_setval it replaces, but each write copies only the new entry);
+% Kept the assoc whose static(_) entries the state keeps (Now), Evidence the step's
+% observations. The state at t+1 is Kept's statics, the evidence and the trie, without the
+% observations. Gen = gen(N) counts the writes to Next; Memo (a trie) remembers evaluations
+% that wrote nothing (see define_all/2).
 step_particle(step(Model, Patterns, Evidence, Ev, Keeps), W-Now, W1-Next) :-
     trie_new(Trie),
-    Ctx = ctx(Model, Now, Trie, Now, Ev),
+    trie_new(Memo),
+    Ctx = ctx(Model, Now, Trie, Now, Ev, gen(0), Memo),
     define_patterns(Patterns, Ctx),
     % What the likelihoods' bodies sample is not part of the state (as before).
     findall(K-V, trie_gen(Trie, K, V), Defined0),
@@ -133,13 +136,39 @@ step_particle(step(Model, Patterns, Evidence, Ev, Keeps), W-Now, W1-Next) :-
     ;   Defined = Defined0
     ),
     likelihoods(Evidence, Ctx, W, W1),
+    trie_destroy(Memo),
     trie_destroy(Trie),
     next_state(Keeps, Now, Defined, Next).
 
 define_patterns([], _).
 define_patterns([Head|Heads], Ctx) :-
-    forall(define_next(Ctx, Head), true),
+    define_all(Ctx, Head),
     define_patterns(Heads, Ctx).
+
+% forall(define_next(Ctx, Head), true), run again each time a body reads a non-ground t+1
+% variable. An evaluation that wrote nothing to Next read one unchanged state throughout, so
+% running it again on the same state (the write count unchanged since) does exactly the same,
+% writes nothing and draws no random number: it is skipped (models read non-ground t+1
+% variables from many bodies, which re-ran whole clause groups per particle).
+define_all(Ctx, Head) :-
+    Ctx = ctx(_, _, _, _, _, Gen, Memo),
+    arg(1, Gen, G0),
+    (   trie_lookup(Memo, all(Head), G0)
+    ->  true
+    ;   forall(define_next(Ctx, Head), true),
+        (   arg(1, Gen, G0)
+        ->  trie_update(Memo, all(Head), G0)
+        ;   true
+        )
+    ).
+
+% Writes Key's value at t+1 and counts the write.
+put_next(Ctx, Key, Value) :-
+    Ctx = ctx(_, _, Trie, _, _, Gen, _),
+    trie_insert(Trie, Key, Value),
+    arg(1, Gen, G0),
+    G is G0 + 1,
+    nb_setarg(1, Gen, G).
 
 % Statics are kept only if the model can have any: the walk over the whole old state was a
 % tenth of a step.
@@ -207,13 +236,12 @@ ensure_next(Ctx, Head, Dist) :-
     (   next_entry(Ctx, Head, _)
     ->  true
     ;   ( Dist == none -> Value = true ; ddc_sample(Dist, Value) ),
-        arg(3, Ctx, Trie),
-        trie_insert(Trie, Head, Value)
+        put_next(Ctx, Head, Value)
     ).
 
 % The value of ground Key at t+1 if it has one: sampled, given as evidence, or a kept static.
 % The three hold distinct keys: a key is only sampled when none of them has it.
-next_entry(ctx(_, _, Trie, Kept, Ev), Key, Value) :-
+next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
     (   trie_lookup(Trie, Key, V0)
     ->  Value = V0
     ;   Key = observation(_)
@@ -224,7 +252,7 @@ next_entry(ctx(_, _, Trie, Kept, Ev), Key, Value) :-
 
 % Every Key-Value at t+1 unifying with non-ground Key, in the standard order of the keys (the
 % order gen_assoc/3 gave when the state at t+1 was one assoc).
-next_entries(ctx(_, _, Trie, Kept, Ev), Key, Pairs) :-
+next_entries(ctx(_, _, Trie, Kept, Ev, _, _), Key, Pairs) :-
     findall(Key-V, trie_gen(Trie, Key, V), Sampled),
     (   \+ Key \= observation(_)
     ->  findall(Key-V, gen_assoc(Key, Ev, V), Given)
@@ -242,14 +270,26 @@ next_value(Ctx, Head, Value) :-
     (   ground(Head)
     ->  (   next_entry(Ctx, Head, Value0)
         ->  Value = Value0
-        ;   arg(1, Ctx, Model),
-            once(( Model:'$ddc_trans'(Head, Dist, Body), holds(Body, Ctx) )),
-            ensure_next(Ctx, Head, Dist),
+        ;   define_one(Ctx, Head),
             next_entry(Ctx, Head, Value)
         )
-    ;   forall(define_next(Ctx, Head), true),
+    ;   define_all(Ctx, Head),
         next_entries(Ctx, Head, Pairs),
         member(Head-Value, Pairs)
+    ).
+
+% Ground Head by the first clause whose body holds; fails if none does. A failure that wrote
+% nothing is remembered like define_all/2's runs.
+define_one(Ctx, Head) :-
+    Ctx = ctx(Model, _, _, _, _, Gen, Memo),
+    arg(1, Gen, G0),
+    \+ trie_lookup(Memo, none(Head), G0),
+    (   once(( Model:'$ddc_trans'(Head, Dist, Body), holds(Body, Ctx) ))
+    ->  ensure_next(Ctx, Head, Dist)
+    ;   arg(1, Gen, G0)
+    ->  trie_update(Memo, none(Head), G0),
+        fail
+    ;   fail
     ).
 
 now_value(Ctx, Head, Value) :-
@@ -294,13 +334,13 @@ holds(G, C) :- arg(1, C, M), call(M:G).
 
 % A static random variable, sampled once per particle, kept under static(X) in its state.
 static_value(Ctx, X, V) :-
-    Ctx = ctx(M, Now, Trie, _, _),
+    Ctx = ctx(M, Now, Trie, _, _, _, _),
     Key = static(X),
     (   get_assoc(Key, Now, V0) -> V = V0
     ;   trie_lookup(Trie, Key, V0) -> V = V0
     ;   M:'$ddc_static'(X, Dist, Body), holds(Body, Ctx)
     ->  ddc_sample(Dist, V0),
-        trie_insert(Trie, static(X), V0),
+        put_next(Ctx, static(X), V0),
         V = V0
     ).
 
@@ -347,7 +387,8 @@ ddc_query(Model, Goal, Answers) :-
 % A query sees the particle's state at t and an empty t+1 (nothing kept, no evidence).
 query_particle(Model, S, Empty, Goal) :-
     trie_new(Trie),
-    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty)).
+    trie_new(Memo),
+    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty, gen(0), Memo)).
 
 query_holds(current(X) ~= V, C) :- !, holds((X:t ~= V), C).
 query_holds(current(G), C) :- !, holds(G:t, C).
