@@ -190,6 +190,7 @@ add_library(anchorlab_reasoning STATIC
   anchorlab/reasoning/builtin_models.cpp
   anchorlab/reasoning/prolog_engine.cpp
   anchorlab/reasoning/ddc_filter.cpp
+  anchorlab/reasoning/ddc_foreign.cpp
   anchorlab/pipeline/ddc_reasoner.cpp)
 target_link_libraries(anchorlab_reasoning PUBLIC anchorlab_core PRIVATE swipl::libswipl
                       anchorlab_warnings)

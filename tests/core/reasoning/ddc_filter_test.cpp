@@ -128,6 +128,28 @@ observation(lifted(C)):t+1 ~ finite([0.05:empty, 0.95:block]) <- hider:t+1 ~= C.
   fs::remove(path);
 }
 
+// If-then-else in a body: its condition reads random variables (here one at t+1), and only the
+// branch it picks runs.
+TEST(DdcFilterClassTest, IfThenElseConditionsReadRandomVariables) {
+  const std::string path =
+      writeModel("ite.pl", R"(coin:t+1 ~ finite([0.3:heads, 0.7:tails]) <- true.
+bet:t+1 ~ val(W) <- ( coin:t+1 ~= heads -> W = won ; W = lost ).
+half:t+1 <- ( coin:t+1 ~= heads -> true ).
+)");
+  DdcFilter filter(path, {4000, 3, 0.5});
+  filter.step({});
+  double won = 0.0, lost = 0.0;
+  for (const QueryAnswer& answer : filter.query("bet ~= W")) {
+    (answer.instance == "bet~=won" ? won : lost) += answer.probability;
+  }
+  EXPECT_NEAR(won, 0.3, 0.03);
+  EXPECT_NEAR(won + lost, 1.0, 1e-9);
+  const std::vector<QueryAnswer> half = filter.query("half");
+  ASSERT_EQ(half.size(), 1u);
+  EXPECT_NEAR(half[0].probability, won, 1e-9);
+  fs::remove(path);
+}
+
 TEST(DdcFilterClassTest, AModelThatDoesNotLoadIsAnInputErrorWithItsLine) {
   const std::string path = writeModel("broken.pl", "a ~ val(1).\nb ~ poisson(2).\n");
   try {
