@@ -5,6 +5,7 @@ add_executable(anchorlab
   reasoning_inputs.cpp
   query_printer.cpp
   eval_perception_command.cpp
+  eval_reasoning_command.cpp
   run_command.cpp
   config_command.cpp
   label_command.cpp

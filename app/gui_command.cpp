@@ -13,6 +13,7 @@
 #include <anchorlab/ui/snapshot_types.hpp>
 
 #include "app_options.hpp"
+#include "reasoning_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -33,10 +34,13 @@ void configureParser(QCommandLineParser& parser) {
       "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "
       "--help)\n"
       "  eval-perception  score the segmentation against the simulator's truth (anchorlab "
-      "eval-perception --help)");
+      "eval-perception --help)\n"
+      "  eval-reasoning   the results tables with and without the DDC reasoner (anchorlab "
+      "eval-reasoning --help)");
   parser.addHelpOption();
   parser.addVersionOption();
   addCommonOptions(parser);
+  addReasoningOptions(parser);
   parser.addOption(
       {"speed", "Playback speed relative to stream time (0 = as fast as possible).", "FACTOR"});
   parser.addOption({"exit-at-end", "Quit once the whole input has been played (scripted runs)."});
@@ -99,8 +103,16 @@ int guiCommand(int argc, char** argv) {
       }
     }
     ui::registerSnapshotMetaType();
+    // Loaded once here, so a broken model is one message before any window opens; each run
+    // then gets its own on the worker thread.
+    const bool reasoning = reasonerFrom(parser, inputs.params.reasoning) != nullptr;
     ui::ReplayController controller(std::move(inputs.source), inputs.params.anchoring,
                                     inputs.matcher, speed);
+    if (reasoning) {
+      const config::ReasoningParams reasoning_params = inputs.params.reasoning;
+      controller.setReasonerFactory(
+          [&parser, reasoning_params] { return reasonerFrom(parser, reasoning_params); });
+    }
     ui::MainWindow window(&controller);
     if (parser.isSet("exit-at-end")) {
       // Queued, so the window takes in the last snapshot before the event loop ends.

@@ -6,6 +6,7 @@
 
 #include "config_command.hpp"
 #include "eval_perception_command.hpp"
+#include "eval_reasoning_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
 #include "record_command.hpp"
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
       {"record", anchorlab::app::recordCommand},
-      {"eval-perception", anchorlab::app::evalPerceptionCommand}};
+      {"eval-perception", anchorlab::app::evalPerceptionCommand},
+      {"eval-reasoning", anchorlab::app::evalReasoningCommand}};
   for (const auto& [name, command] : kVerbs) {
     if (verb == name) {
       // Headless verbs need no display: a QCoreApplication is enough for argument parsing.

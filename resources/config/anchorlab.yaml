@@ -135,6 +135,9 @@ reasoning:
   # exp(-L2) over its particles, so a belief with two modes matches at either) or "mean"
   # (exp(-L2) to the particles' mean, the paper's feedback).
   position_similarity: particles
+  # A tracked anchor's time similarity counts from "observation" (the last time it was seen)
+  # or from "belief" (the reasoner's last update of it, that is, the frame before).
+  tracked_time: observation
 
 replay:
   # GUI playback speed relative to stream time (0 = as fast as possible).

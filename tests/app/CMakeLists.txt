@@ -12,7 +12,7 @@ add_test(NAME app_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
           $<TARGET_FILE:anchorlab> $<TARGET_FILE:anchorlab_make_test_models>
           ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
-set_tests_properties(app_cli PROPERTIES LABELS "app" TIMEOUT 300)
+set_tests_properties(app_cli PROPERTIES LABELS "app" TIMEOUT 600)
 
 add_test(NAME schemas_validate_shipped_files
   COMMAND ${ANCHORLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py

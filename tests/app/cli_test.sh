@@ -54,6 +54,8 @@ check "default run exits 0" [ $? -eq 0 ]
 check "default run plays the shell game" contains "$work/default.out" "input: builtin:shell-game"
 check "default matcher is the shipped SVM" contains "$work/default.out" "matcher: nu-SVM (nu 0.10, INTER kernel"
 check "default matcher names its model" contains "$work/default.out" "builtin:models/matcher/default.yml"
+check "default run reasons with the shipped model" contains "$work/default.out" "reasoner: DDC particle filter (300 particles, seed 1, builtin:models/reasoning/shell-game.pl)"
+check "default run: the block believed in its cup and re-acquired" contains "$work/default.out" "right; re-acquired as block-1"
 
 # The built-in percept sequence, headless, with a report that matches its schema.
 "$anchorlab" run --percepts builtin:tabletop --matcher rule --report "$work/builtin.json" >"$work/builtin.out" 2>&1
@@ -67,25 +69,25 @@ s=r['summary']; sys.exit(0 if (s['truth_objects'],s['anchors'],s['identity_switc
 
 # A simulated scenario, rendered and segmented by ground truth, with a report that matches its
 # schema; the same seed gives the same report, another seed another one.
-"$anchorlab" run --scenario simple-occlusion --report "$work/occlusion.json" >"$work/occlusion.out" 2>&1
+"$anchorlab" run --scenario simple-occlusion --particles 50 --report "$work/occlusion.json" >"$work/occlusion.out" 2>&1
 check "scenario run exits 0" [ $? -eq 0 ]
 check "scenario run names its input" contains "$work/occlusion.out" "input: builtin:simple-occlusion"
 check "scenario report matches its schema" validate run-report.schema.json "$work/occlusion.json"
 check "scenario report: kind scenario, 3 objects" "$python" -c "
 import json,sys; r=json.load(open('$work/occlusion.json'))
 sys.exit(0 if r['input']['kind']=='scenario' and r['summary']['truth_objects']==3 else 1)"
-"$anchorlab" run --scenario simple-occlusion --report "$work/occlusion2.json" >/dev/null 2>&1
+"$anchorlab" run --scenario simple-occlusion --particles 50 --report "$work/occlusion2.json" >/dev/null 2>&1
 check "same seed, same report" cmp -s "$work/occlusion.json" "$work/occlusion2.json"
-"$anchorlab" run --scenario simple-occlusion --seed 99 --report "$work/occlusion3.json" >/dev/null 2>&1
+"$anchorlab" run --scenario simple-occlusion --particles 50 --seed 99 --report "$work/occlusion3.json" >/dev/null 2>&1
 check "another seed, another report" bash -c "! cmp -s '$work/occlusion.json' '$work/occlusion3.json'"
 # Every shipped scenario plays through (simple-occlusion and the default shell game ran above).
 for name in moving-occluded unexpected-reveal apple-skin hard-cases; do
-  "$anchorlab" run --scenario "$name" --report "$work/$name.json" >"$work/$name.out" 2>&1
+  "$anchorlab" run --scenario "$name" --particles 50 --report "$work/$name.json" >"$work/$name.out" 2>&1
   check "scenario $name runs" [ $? -eq 0 ]
   check "scenario $name report matches its schema" validate run-report.schema.json "$work/$name.json"
 done
 cp "$source_dir/resources/scenarios/simple-occlusion.json" "$work/mine.json"
-"$anchorlab" run --scenario "$work/mine.json" >"$work/mine.out" 2>&1
+"$anchorlab" run --scenario "$work/mine.json" --no-reasoning >"$work/mine.out" 2>&1
 check "scenario file by path" contains "$work/mine.out" "input: $work/mine.json"
 
 # label and train: oracle labels from a scenario into a SQLite store, then the paper's 70/30
@@ -104,7 +106,7 @@ sys.exit(0 if len(r)==4 and all(0<=x['with_time']['f1']<=1 for x in r) else 1)"
 "$anchorlab" train --labels "$work/labels.sqlite" --kind knn --without-time --out "$work/knn.yml" >"$work/knn.out" 2>&1
 check "train --out saves a model" [ -s "$work/knn.yml" ]
 check "saved sidecar matches its schema" validate matcher-metadata.schema.json "$work/knn.yml.meta.json"
-"$anchorlab" run --scenario simple-occlusion --matcher "$work/knn.yml" >"$work/knn_run.out" 2>&1
+"$anchorlab" run --scenario simple-occlusion --no-reasoning --matcher "$work/knn.yml" >"$work/knn_run.out" 2>&1
 check "the trained model runs" contains "$work/knn_run.out" "k-NN (k 3"
 "$anchorlab" train --labels "$work/labels.sqlite" --kind all --out "$work/all.yml" >/dev/null 2>&1
 check "train --kind all --out saves one model per kind" bash -c "for k in svm mlp knn normal_bayes; do [ -s '$work/all-'\$k.yml ] || exit 1; done"
@@ -263,7 +265,7 @@ check "record errors write nothing" [ ! -e "$work/r1" ]
 check "scenario report: perception organized" "$python" -c "
 import json,sys; r=json.load(open('$work/occlusion.json'))
 sys.exit(0 if r['input']['perception']=='organized' else 1)"
-"$anchorlab" run --scenario simple-occlusion --perception oracle --report "$work/oracle.json" >/dev/null 2>&1
+"$anchorlab" run --scenario simple-occlusion --no-reasoning --perception oracle --report "$work/oracle.json" >/dev/null 2>&1
 check "oracle run: perception oracle" "$python" -c "
 import json,sys; r=json.load(open('$work/oracle.json'))
 sys.exit(0 if r['input']['perception']=='oracle' and r['summary']['truth_objects']==3 else 1)"
@@ -302,6 +304,54 @@ check "eval-perception bad segmenter: exit 1" [ $? -eq 1 ]
 check "eval-perception bad segmenter: message" contains "$work/err" "--segmenter: expected organized or naive"
 "$anchorlab" eval-perception --every 0 >"$work/out" 2>"$work/err"
 check "eval-perception bad --every: message" contains "$work/err" "--every: expected a whole number"
+
+# Reasoning: queries answered with probabilities, the reasoner's options, model errors at load
+# (file and line, exit 1) and at run time (a warning, anchoring goes on alone).
+"$anchorlab" run --scenario simple-occlusion --particles 50 --query 'occluded_by(ball-1, O)' \
+  --query-at 3.5 --report "$work/query.json" >"$work/query.out" 2>&1
+check "run --query exits 0" [ $? -eq 0 ]
+check "run --query prints the answer" contains "$work/query.out" "occluded_by(ball-1,cup-1)"
+check "run --query names the reasoner" contains "$work/query.out" "reasoner: DDC particle filter (50 particles"
+check "query report matches its schema" validate run-report.schema.json "$work/query.json"
+check "query report: the answer with probability 1 at 3.5 s" "$python" -c "
+import json,sys; q=json.load(open('$work/query.json'))['queries'][0]
+a=q['answers'][0]; sys.exit(0 if abs(q['time']-3.5)<0.04 and a['instance']=='occluded_by(ball-1,cup-1)' and a['probability']>0.99 else 1)"
+check "tracked ball: belief with covariance and relation" "$python" -c "
+import json,sys; r=json.load(open('$work/query.json'))
+b=[a['belief'] for f in r['frames'] for a in f['anchors'] if a['id']=='ball-1' and a['state']=='tracked']
+sys.exit(0 if b and b[0]['particles']==50 and len(b[0]['covariance'])==3 and b[0]['relations'][0]['object']=='cup-1' else 1)"
+"$anchorlab" run --scenario simple-occlusion --no-reasoning --report "$work/alone.json" >"$work/alone.out" 2>&1
+check "run --no-reasoning: reasoner none" contains "$work/alone.out" "reasoner: none"
+check "run --no-reasoning: nothing tracked" "$python" -c "
+import json,sys; r=json.load(open('$work/alone.json'))
+sys.exit(0 if r['reasoner']=='none' and r['summary']['tracks']==0 else 1)"
+printf 'pos(A):t+1 ~ val(P) <- observation(pos(A)) ~= P.\npos(A):t+1 ~ gaussian(P <- q.\n' >"$work/bad.pl"
+"$anchorlab" run --scenario simple-occlusion --reasoning-model "$work/bad.pl" --report "$work/bad.json" >"$work/out" 2>"$work/err"
+check "broken model: exit 1" [ $? -eq 1 ]
+check "broken model: one line" one_line "$work/err"
+check "broken model: file and line" contains "$work/err" "$work/bad.pl:2:"
+check "broken model: no report" [ ! -e "$work/bad.json" ]
+printf 'pos(A):t+1 ~ val(P) <- observation(pos(A)) ~= P.\nhidden(A):t+1 <- observation(unseen(A)) ~= true, X is foo + 1, X > 0.\n' >"$work/raises.pl"
+"$anchorlab" run --scenario simple-occlusion --reasoning-model "$work/raises.pl" --report "$work/raises.json" >"$work/out" 2>"$work/err"
+check "model error at run time: exit 0" [ $? -eq 0 ]
+check "model error at run time: warning" contains "$work/err" "anchorlab: warning: reasoning disabled at"
+check "model error at run time: report says disabled" "$python" -c "
+import json,sys; r=json.load(open('$work/raises.json')); sys.exit(0 if r['reasoner'].startswith('disabled: ') and r['summary']['frames']==241 else 1)"
+for bad in "--particles 0" "--no-reasoning --particles 10" "--no-reasoning --query p(X)" "--query-at 2"; do
+  # shellcheck disable=SC2086
+  "$anchorlab" run --scenario simple-occlusion $bad >"$work/out" 2>"$work/err"
+  check "run $bad: exit 1" [ $? -eq 1 ]
+  check "run $bad: one line" one_line "$work/err"
+done
+"$anchorlab" run --scenario simple-occlusion --particles 20 --query 'under((' --report "$work/badq.json" >"$work/out" 2>"$work/err"
+check "bad --query: exit 1, report kept" [ $? -eq 1 ] && [ -e "$work/badq.json" ]
+check "bad --query: named" contains "$work/err" "--query 'under(('"
+"$anchorlab" eval-reasoning --scenario none --games 1 --perception oracle --particles 30 \
+  --json "$work/evalr.json" >"$work/evalr.out" 2>"$work/evalr.err"
+check "eval-reasoning exits 0" [ $? -eq 0 ]
+check "eval-reasoning prints the shell-game table" contains "$work/evalr.out" "| 1 | 1 | 3 |"
+check "eval-reasoning: the game answered right" "$python" -c "
+import json,sys; g=json.load(open('$work/evalr.json'))['shell_games']; sys.exit(0 if g['right_and_reacquired']==1 and g['reacquired_without_reasoning']==0 else 1)"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -20,15 +20,24 @@ double particleSimilarity(const TrackBelief& belief, const Eigen::Vector3d& y_m)
   return total > 0.0 ? similarity / total : positionSimilarity(belief.mean_m, y_m);
 }
 
+// Seconds since the anchor was last brought up to date: its last observation, or for a tracked
+// anchor with `from_belief` the time of its belief (the inference system just updated it).
+double secondsSinceUpdate(const Anchor& anchor, double time_s, bool from_belief) {
+  const double since = from_belief && anchor.state == AnchorState::kTracked && anchor.belief
+                           ? anchor.belief->time_s
+                           : anchor.last_observed_s;
+  return std::max(0.0, time_s - since);
+}
+
 // The similarities of one pair as the matcher sees them: a tracked anchor is compared where
 // the inference system believes it is. pairRows does the same for a whole frame, faster.
 SimilarityVector similaritiesToAnchor(const Anchor& anchor, const ObservationFeatures& stored,
                                       const ObservationFeatures& percept, double time_s,
-                                      bool position_from_particles) {
+                                      bool position_from_particles, bool time_from_belief) {
   ObservationFeatures anchor_features = stored;
   anchor_features.position_m = anchor.position();
   SimilarityVector vector =
-      similarities(anchor_features, percept, std::max(0.0, time_s - anchor.last_observed_s));
+      similarities(anchor_features, percept, secondsSinceUpdate(anchor, time_s, time_from_belief));
   if (position_from_particles && anchor.state == AnchorState::kTracked && anchor.belief &&
       !anchor.belief->particles.empty()) {
     vector[static_cast<std::size_t>(Feature::kPosition)] =
@@ -39,7 +48,7 @@ SimilarityVector similaritiesToAnchor(const Anchor& anchor, const ObservationFea
 
 // Similarity rows of every (percept, anchor) pair, percept-major: row p * anchors + a.
 void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentWorldModel& world,
-              double time_s, FeatureSet set, bool position_from_particles,
+              double time_s, FeatureSet set, bool position_from_particles, bool time_from_belief,
               std::vector<SimilarityVector>& vectors, cv::Mat& rows) {
   const std::size_t anchor_count = world.anchors().size();
   const int columns = featureCount(set);
@@ -54,7 +63,7 @@ void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentW
   for (std::size_t a = 0; a < anchor_count; ++a) {
     anchor_features[a] = &world.features(a);
     const Anchor& anchor = world.anchors()[a];
-    time_similarity[a] = timeSimilarity(std::max(0.0, time_s - anchor.last_observed_s));
+    time_similarity[a] = timeSimilarity(secondsSinceUpdate(anchor, time_s, time_from_belief));
     if (anchor.state == AnchorState::kTracked && anchor.belief) {
       tracked_copies.push_back(world.features(a));
       tracked_copies.back().position_m = anchor.position();
@@ -132,7 +141,7 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
   const std::size_t anchor_count = world_.anchors().size();
   std::vector<SimilarityVector>& vectors = pair_vectors_;
   pairRows(features, world_, time_s, matcher_->featureSet(), params_.position_from_particles,
-           vectors, pair_rows_);
+           params_.tracked_time_from_belief, vectors, pair_rows_);
   pair_scores_.clear();
   if (pair_rows_.rows > 0) {
     matcher_->scoreBatch(pair_rows_, pair_scores_);
@@ -191,7 +200,8 @@ FrameDecision AnchoringSystem::commit(
     }
     const std::size_t index = static_cast<std::size_t>(anchor - world_.anchors().data());
     vectors.push_back(similaritiesToAnchor(*anchor, world_.features(index), features[p], time_s,
-                                           params_.position_from_particles));
+                                           params_.position_from_particles,
+                                           params_.tracked_time_from_belief));
     chosen[p] = Candidate{id, vectors.back(), 0.0};
     chosen_percepts.push_back(p);
   }
@@ -250,10 +260,11 @@ std::vector<Candidate> AnchoringSystem::bestCandidates(const Percept& percept, d
     if (window_k_s && !anchor.lastSeenWithin(time_s, *window_k_s)) {
       continue;
     }
-    candidates.push_back({anchor.id,
-                          similaritiesToAnchor(anchor, world_.features(a), features, time_s,
-                                               params_.position_from_particles),
-                          0.0});
+    candidates.push_back(
+        {anchor.id,
+         similaritiesToAnchor(anchor, world_.features(a), features, time_s,
+                              params_.position_from_particles, params_.tracked_time_from_belief),
+         0.0});
     vectors.push_back(candidates.back().similarities);
   }
   if (candidates.empty()) {

@@ -24,6 +24,9 @@ class AnchoringSystem {
     /// A tracked anchor's position similarity: the weight-averaged exp(-L2) over its belief's
     /// particles (true), or exp(-L2) to the belief's mean as in the paper (false).
     bool position_from_particles = true;
+    /// A tracked anchor's time similarity: from the time of its belief (true: the inference
+    /// system keeps it up to date) or from its last observation (false).
+    bool tracked_time_from_belief = false;
   };
 
   /// `matcher` must not be null.

@@ -118,7 +118,15 @@ void readReasoning(const Config& config, StageParams& params) {
   reader.read("resample_below", params.reasoning.resample_below);
   std::string similarity = "particles";
   reader.read("position_similarity", similarity);
+  std::string tracked_time = "observation";
+  reader.read("tracked_time", tracked_time);
   reader.finish();
+  if (tracked_time != "observation" && tracked_time != "belief") {
+    throw InputError(config.source() +
+                     ": reasoning.tracked_time: expected observation or belief, got '" +
+                     tracked_time + "'");
+  }
+  params.anchoring.tracked_time_from_belief = tracked_time == "belief";
   if (similarity != "particles" && similarity != "mean") {
     throw InputError(config.source() +
                      ": reasoning.position_similarity: expected particles or mean, got '" +

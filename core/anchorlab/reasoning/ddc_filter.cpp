@@ -51,6 +51,14 @@ DdcFilter::DdcFilter(const std::string& model_path, Params params) : params_(par
                    ", " + std::to_string(params_.seed) + ")");
 }
 
+DdcFilter::~DdcFilter() {
+  try {
+    PrologEngine::instance().solutions("ddc_filter:ddc_free(" + model_ + ")");
+  } catch (const std::exception&) {
+    // Nothing to be done about a failure to free while being destroyed.
+  }
+}
+
 void DdcFilter::step(const std::vector<std::string>& evidence) {
   std::string list = "[";
   for (const std::string& item : evidence) {

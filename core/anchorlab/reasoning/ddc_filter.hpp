@@ -49,6 +49,10 @@ class DdcFilter {
   /// Loads the model at `model_path`. Throws InputError naming every problem with its file
   /// and line (a syntax error, an unknown distribution, a missing file).
   DdcFilter(const std::string& model_path, Params params);
+  /// Frees the particles and the model's clauses in Prolog.
+  ~DdcFilter();
+  DdcFilter(const DdcFilter&) = delete;
+  DdcFilter& operator=(const DdcFilter&) = delete;
 
   /// One time step with `evidence`, each `observation(Term) ~= Value` as Prolog text. Throws
   /// std::runtime_error with the model's error when a clause raises one.

@@ -4,7 +4,7 @@
 % defines, weighs each particle by the densities of the evidence, normalises, and resamples
 % systematically when the effective sample size falls under a threshold.
 :- module(ddc_filter, [ddc_init/3, ddc_step/3, ddc_query/3, ddc_ess/2,
-                       ddc_particle_numbers/4, ddc_relations/3]).
+                       ddc_particle_numbers/4, ddc_relations/3, ddc_free/1]).
 
 :- use_module(library(assoc)).
 :- use_module(library(lists)).
@@ -28,6 +28,13 @@ ddc_init(Model, N, Seed) :-
     length(Ps, N),
     maplist(=(W-Empty), Ps),
     nb_setval(Model, filter(Ps, 0)).
+
+%!  ddc_free(+Model) is det.
+%   Frees Model's particles (kept by this thread) and its clauses: a filter no one uses must not
+%   keep its particles alive for every later garbage collection to scan.
+ddc_free(Model) :-
+    ignore(nb_delete(Model)),
+    ddc_model:ddc_unload_model(Model).
 
 %!  ddc_ess(+Model, -ESS) is det.
 ddc_ess(Model, ESS) :-

@@ -3,7 +3,7 @@
 % into clauses the particle filter evaluates; plain Prolog in the file goes into the model's own
 % module. Compiled into anchorlab (reasoning/prolog_engine.cpp loads it after the bootstrap).
 :- module(ddc_model, [ddc_load_model/3, ddc_clause/6, ddc_builtin/2, ddc_distribution/1,
-                      ddc_builtin_model/2,
+                      ddc_builtin_model/2, ddc_unload_model/1,
                       op(700, xfx, ~), op(700, xfx, ~=), op(1100, xfx, <-)]).
 
 % H:t+1 ~ D <- Body  (also written := in older dcpf models), H ~ D := Body, H := Body.
@@ -65,6 +65,13 @@ included_path(From, Name, Path) :-
     ;   file_directory_name(From, Dir),
         atomic_list_concat([Dir, '/', Name], Path)
     ).
+
+%!  ddc_unload_model(+Model) is det.
+%   Forgets Model's clauses and the predicates of its module.
+ddc_unload_model(Model) :-
+    retractall(ddc_clause(Model, _, _, _, _, _)),
+    retractall(ddc_builtin(Model, _)),
+    forget_module(Model).
 
 forget_module(Model) :-
     (   current_module(Model)

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include <anchorlab/sim/noise_source.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
@@ -43,6 +44,35 @@ Scenario scenarioVariant(const Scenario& scenario, std::uint64_t index,
   variant.name += "#" + std::to_string(index);
   variant.source += "#" + std::to_string(index);
   return variant;
+}
+
+Scenario withShuffleSwaps(const Scenario& scenario, int swaps) {
+  if (swaps < 1) {
+    throw std::invalid_argument("a shuffle needs at least one swap");
+  }
+  Scenario result = scenario;
+  const auto shuffle = std::find_if(result.timeline.begin(), result.timeline.end(),
+                                    [](const Action& a) { return a.kind == ActionKind::kShuffle; });
+  if (shuffle == result.timeline.end()) {
+    throw std::invalid_argument(scenario.name + " has no shuffle");
+  }
+  const double per_swap_s = shuffle->swap_duration_s + shuffle->pause_s;
+  const double old_end_s = shuffle->at_s + shuffle->swaps * per_swap_s;
+  const double shift_s = (swaps - shuffle->swaps) * per_swap_s;
+  shuffle->swaps = swaps;
+  for (Action& action : result.timeline) {
+    if (&action != &*shuffle && action.at_s >= old_end_s - 1e-9) {
+      action.at_s += shift_s;
+    }
+  }
+  for (LightChange& change : result.light_changes) {
+    if (change.at_s >= old_end_s - 1e-9) {
+      change.at_s += shift_s;
+    }
+  }
+  result.duration_s += shift_s;
+  result.name += "/swaps=" + std::to_string(swaps);
+  return result;
 }
 
 }  // namespace anchorlab::sim

@@ -26,4 +26,10 @@ struct VariantSpread {
 Scenario scenarioVariant(const Scenario& scenario, std::uint64_t index,
                          const VariantSpread& spread = {});
 
+/// `scenario` with its first shuffle making `swaps` swaps (≥ 1) instead of its own count;
+/// every action that starts after the shuffle, and the duration, move by the time the swaps
+/// added (or took away), so the rest of the timeline plays as written. The name gets
+/// "/swaps=N" appended. Throws std::invalid_argument for a scenario without a shuffle.
+Scenario withShuffleSwaps(const Scenario& scenario, int swaps);
+
 }  // namespace anchorlab::sim

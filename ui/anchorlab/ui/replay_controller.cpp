@@ -64,6 +64,13 @@ class ReplayWorker : public QObject {
     }
   }
 
+  /// Each run (and each restart) gets a fresh reasoner from `factory`, made on this thread
+  /// before its first frame: the embedded Prolog keeps a filter's particles per thread.
+  void setReasonerFactory(ReplayController::ReasonerFactory factory) {
+    reasoner_factory_ = std::move(factory);
+    reasoner_pending_ = true;
+  }
+
   void setSpeed(double speed) {
     speed_ = speed;
     if (playing_) {
@@ -87,6 +94,7 @@ class ReplayWorker : public QObject {
     source_->rewind();
     runner_ = std::make_unique<pipeline::ReplayRunner>(*source_, *system_);
     last_time_s_ = runner_->nextTime();
+    reasoner_pending_ = true;
   }
 
   void setPlaying(bool playing) {
@@ -124,6 +132,10 @@ class ReplayWorker : public QObject {
   /// Processes the next frame; false when playing has to stop (the end or an error).
   bool processOne() {
     try {
+      if (reasoner_pending_ && reasoner_factory_) {
+        runner_->setReasoner(reasoner_factory_());
+      }
+      reasoner_pending_ = false;
       auto snapshot = runner_->step();
       last_time_s_ = snapshot->time_s;
       emit snapshotMade(generation_, std::move(snapshot));
@@ -154,6 +166,8 @@ class ReplayWorker : public QObject {
   double speed_ = 1.0;
   bool playing_ = false;
   quint64 generation_ = 0;
+  ReplayController::ReasonerFactory reasoner_factory_;
+  bool reasoner_pending_ = false;
 };
 
 ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> source,
@@ -194,6 +208,15 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
 
   thread_.setObjectName(QStringLiteral("anchorlab-replay"));
   thread_.start();
+}
+
+void ReplayController::setReasonerFactory(ReasonerFactory factory) {
+  QMetaObject::invokeMethod(
+      worker_,
+      [worker = worker_, f = std::move(factory)]() mutable {
+        worker->setReasonerFactory(std::move(f));
+      },
+      Qt::QueuedConnection);
 }
 
 ReplayController::~ReplayController() {

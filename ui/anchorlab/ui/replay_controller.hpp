@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include <anchorlab/anchoring/anchoring_system.hpp>
 #include <anchorlab/anchoring/matcher.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/pipeline/reasoner.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
 
 namespace anchorlab::ui {
@@ -40,6 +42,13 @@ class ReplayController : public QObject {
                    QObject* parent = nullptr);
   /// Stops the worker thread (waits at most for the frame in progress) and frees the worker.
   ~ReplayController() override;
+
+  /// Makes the reasoner of a run; null for anchoring alone.
+  using ReasonerFactory = std::function<std::shared_ptr<pipeline::Reasoner>()>;
+  /// Couples a reasoner from `factory` to the anchors, made afresh for every run and restart
+  /// on the worker thread before its first frame. A factory that throws (a model that does
+  /// not load) fails the run with its message.
+  void setReasonerFactory(ReasonerFactory factory);
 
   ReplayController(const ReplayController&) = delete;
   ReplayController& operator=(const ReplayController&) = delete;
