@@ -14,6 +14,7 @@
 #include <anchorlab/sim/scenario_variants.hpp>
 
 #include "app_options.hpp"
+#include "reasoning_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -41,6 +42,7 @@ int labelCommand(const QStringList& arguments) {
                     "Matcher that ranks the candidates: a model file, 'default' or "
                     "'rule' (default: matching.model of the configuration).",
                     "MODEL|default|rule"});
+  addReasoningOptions(parser);
   if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "label")) {
     return *exit;
   }
@@ -77,7 +79,9 @@ int labelCommand(const QStringList& arguments) {
         const sim::Scenario variant = sim::scenarioVariant(scenario, static_cast<std::uint64_t>(v));
         pipeline::ScenarioSource source(variant, std::nullopt, params.oracle);
         const std::string session = variant.name + " seed " + std::to_string(variant.seed);
-        const auto counts = labeller.label(source, store, session);
+        // A fresh reasoner per variant, as a run of it would have.
+        const std::shared_ptr<pipeline::Reasoner> reasoner = reasonerFrom(parser, params.reasoning);
+        const auto counts = labeller.label(source, store, session, reasoner.get());
         std::printf(
             "%-28s %4zu frames %5zu decisions %6zu pairs (%zu positive, %zu reappearances)\n",
             session.c_str(), counts.frames, counts.decisions, counts.rows, counts.positives,

@@ -16,7 +16,8 @@ OracleLabeller::OracleLabeller(Params params, anchoring::AnchoringSystem::Params
 }
 
 OracleLabeller::Counts OracleLabeller::label(pipeline::PerceptSource& source, LabelStore& store,
-                                             const std::string& session) const {
+                                             const std::string& session,
+                                             pipeline::Reasoner* reasoner) const {
   anchoring::AnchoringSystem system(anchoring_, matcher_);
   source.rewind();
   std::map<std::string, std::string> anchor_of_truth;
@@ -81,6 +82,11 @@ OracleLabeller::Counts OracleLabeller::label(pipeline::PerceptSource& source, La
       counts.reappearances += (unseen_before && true_anchor) ? 1 : 0;
     }
     const anchoring::FrameDecision applied = system.commit(frame.percepts, frame.time_s, decided);
+    if (reasoner) {
+      for (const auto& [anchor_id, belief] : reasoner->update(system.world(), frame.time_s)) {
+        system.track(anchor_id, belief);
+      }
+    }
     for (std::size_t p = 0; p < frame.percepts.size(); ++p) {
       if (frame.percepts[p].truth_id && !decided[p]) {
         anchor_of_truth.emplace(*frame.percepts[p].truth_id, applied.anchor_of_percept[p]);

@@ -7,6 +7,7 @@
 #include <anchorlab/anchoring/anchoring_system.hpp>
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/pipeline/reasoner.hpp>
 
 namespace anchorlab::learning {
 
@@ -45,8 +46,11 @@ class OracleLabeller {
 
   /// Plays `source` from its start and adds its decisions to `store`, annotator "oracle",
   /// session `session`. Percepts without a ground-truth id are anchored but not labelled.
-  Counts label(pipeline::PerceptSource& source, LabelStore& store,
-               const std::string& session) const;
+  /// With `reasoner`, it steps after every frame and its beliefs track the anchors not
+  /// observed, as in a run: the candidates' similarities are then those the running system
+  /// compares (a hidden object where the reasoner believes it is).
+  Counts label(pipeline::PerceptSource& source, LabelStore& store, const std::string& session,
+               pipeline::Reasoner* reasoner = nullptr) const;
 
  private:
   Params params_;

@@ -9,6 +9,8 @@
 #include <anchorlab/anchoring/rule_matcher.hpp>
 #include <anchorlab/anchoring/similarity.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/learning/oracle_labeller.hpp>
 #include <anchorlab/pipeline/ddc_reasoner.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/pipeline/run_report.hpp>
@@ -270,6 +272,32 @@ hidden(A):t+1 <- observation(unseen(A)) ~= true, X is foo + 1, X > 0.
   EXPECT_EQ(played.snapshots.back()->reasoner.rfind("disabled: ", 0), 0u);
   EXPECT_EQ(played.summary.frames, 40u);
   EXPECT_EQ(played.summary.reacquired_after_unseen, 0u);  // anchoring alone from 0.5 s
+}
+
+// Labelling with the reasoner: the reappearance's true pair holds the similarities the running
+// system compares, the block's position where the reasoner believed it was (under cup-b).
+TEST(DdcReasonerTest, LabelsWithTheReasonerCompareTheBelief) {
+  const fs::path store_path =
+      fs::temp_directory_path() / ("anchorlab_coupling_" + std::to_string(::getpid()) + ".sqlite");
+  fs::remove(store_path);
+  double with_reasoner = 0.0, without = 0.0;
+  for (const bool reasoning : {true, false}) {
+    learning::LabelStore store = learning::LabelStore::open(store_path.string());
+    const learning::OracleLabeller labeller({}, {}, std::make_shared<anchoring::RuleMatcher>());
+    SequenceSource source(shellGame(0.3));
+    const std::shared_ptr<DdcReasoner> reasoner = reasoning ? shippedReasoner(100) : nullptr;
+    const std::string session = reasoning ? "with" : "without";
+    labeller.label(source, store, session, reasoner.get());
+    for (const learning::LabelRow& row : store.rows()) {
+      if (row.session == session && row.label == 1 && row.anchor_id == "block-1" &&
+          std::abs(row.frame_time_s - 3.5) < 1e-9) {
+        (reasoning ? with_reasoner : without) = row.similarities[2];
+      }
+    }
+  }
+  fs::remove(store_path);
+  EXPECT_NEAR(without, std::exp(-0.5), 0.01);  // last seen 0.5 m away
+  EXPECT_GT(with_reasoner, 0.95);              // believed under cup-b, where it reappears
 }
 
 TEST(DdcReasonerTest, TheSameSeedGivesTheSameBeliefs) {
