@@ -11,7 +11,7 @@ add_executable(anchorlab_ui_tests
   replay_controller_test.cpp
   main_window_test.cpp
 )
-target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui GTest::gtest Qt5::Test
+target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test
                                                  anchorlab_warnings)
 add_test(NAME ui_tests COMMAND anchorlab_ui_tests)
 set_tests_properties(ui_tests PROPERTIES

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <anchorlab/pipeline/builtin_sequence.hpp>
+#include <anchorlab/pipeline/ddc_reasoner.hpp>
 #include <anchorlab/ui/anchor_table_model.hpp>
 #include <anchorlab/ui/event_log_model.hpp>
 #include <anchorlab/ui/main_window.hpp>
@@ -163,6 +165,57 @@ TEST(MainWindow, ShowsAFailureWithoutADialog) {
   EXPECT_TRUE(window.statusBar()->currentMessage().contains(message));
   EXPECT_EQ(QApplication::activeModalWidget(), nullptr);
   EXPECT_FALSE(window.findChild<QAction*>(QStringLiteral("play_action"))->isEnabled());
+}
+
+}  // namespace
+}  // namespace anchorlab::ui
+
+namespace anchorlab::ui {
+namespace {
+
+// A block vanishes under a cup: the query box asks the reasoner after every frame and shows
+// the answer with its probability; a goal that does not parse shows the reasoner's error.
+TEST(MainWindow, TheQueryBoxAsksTheReasonerAfterEveryFrame) {
+  std::vector<std::pair<double, std::vector<anchoring::Percept>>> frames;
+  for (int i = 0; i < 12; ++i) {
+    std::vector<anchoring::Percept> percepts = {test::cupPercept(0.0, 0.0)};
+    percepts[0].position_m.z() = 0.05;
+    if (i < 4) {
+      anchoring::Percept block = test::cupPercept(0.0, 0.0);
+      block.id = "p1";
+      block.class_label = "block";
+      block.size_m = {0.04, 0.04, 0.04};
+      block.position_m.z() = 0.02;
+      percepts.push_back(block);
+    }
+    frames.emplace_back(0.1 * i, percepts);
+  }
+  ReplayController controller(test::sourceOf(test::sequenceOf(frames)), {}, test::ruleMatcher(),
+                              0.0);
+  controller.setReasonerFactory([] {
+    pipeline::DdcReasoner::Params params;
+    params.filter.particles = 50;
+    return std::make_shared<pipeline::DdcReasoner>(params);
+  });
+  MainWindow window(&controller);
+  auto* box = window.findChild<QLineEdit*>(QStringLiteral("query_box"));
+  ASSERT_NE(box, nullptr);
+  box->setText(QStringLiteral("under(block-1, C)"));
+  QTest::keyClick(box, Qt::Key_Return);
+  QSignalSpy finished(&controller, &ReplayController::finished);
+  controller.play();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return finished.count() > 0; }, test::kTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        return window.queryAnswers() == QStringList{QStringLiteral("1.000  under(block-1,cup-1)")};
+      },
+      test::kTimeoutMs))
+      << window.queryAnswers().join(QStringLiteral("; ")).toStdString();
+  EXPECT_TRUE(window.queryError().isEmpty());
+  box->setText(QStringLiteral("under(("));
+  QTest::keyClick(box, Qt::Key_Return);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.queryError().isEmpty(); }, test::kTimeoutMs));
+  EXPECT_TRUE(window.queryAnswers().isEmpty());
 }
 
 }  // namespace

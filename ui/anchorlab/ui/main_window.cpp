@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollBar>
@@ -172,12 +174,34 @@ void MainWindow::createCentralWidgets() {
   error_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   error_label_->hide();
 
+  // The reasoner's query box: a goal, answered with probabilities after every frame.
+  query_box_ = new QLineEdit;
+  query_box_->setObjectName(QStringLiteral("query_box"));
+  query_box_->setPlaceholderText(tr("Ask the reasoner, e.g. under(block-1, C), then Enter"));
+  query_box_->setClearButtonEnabled(true);
+  query_answers_ = new QListWidget;
+  query_answers_->setObjectName(QStringLiteral("query_answers"));
+  query_error_ = new QLabel;
+  query_error_->setStyleSheet(QStringLiteral("color: #b00020;"));
+  query_error_->setWordWrap(true);
+  query_error_->hide();
+  auto* query_panel = new QWidget;
+  auto* query_layout = new QVBoxLayout(query_panel);
+  query_layout->setContentsMargins(0, 0, 0, 0);
+  query_layout->addWidget(query_box_);
+  query_layout->addWidget(query_answers_);
+  query_layout->addWidget(query_error_);
+  connect(query_box_, &QLineEdit::returnPressed, this,
+          [this] { controller_->setQuery(query_box_->text()); });
+
   auto* splitter = new QSplitter(Qt::Vertical);
   splitter->addWidget(captioned(tr("Anchors (permanent world model)"), anchor_view_));
   splitter->addWidget(captioned(tr("Event log"), event_view_, error_label_));
+  splitter->addWidget(captioned(tr("Reasoner query (probability, answer)"), query_panel));
   // A handful of anchors, many events: give the log the larger share.
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 3);
+  splitter->setStretchFactor(2, 1);
   splitter->setChildrenCollapsible(false);
   setCentralWidget(splitter);
 
@@ -185,6 +209,32 @@ void MainWindow::createCentralWidgets() {
   QScrollBar* bar = event_view_->verticalScrollBar();
   connect(bar, &QScrollBar::valueChanged, this,
           [this, bar](int value) { follow_log_ = value >= bar->maximum(); });
+}
+
+void MainWindow::onQueryAnswered(const QString& goal, const QStringList& answers,
+                                 const QString& error) {
+  if (goal != query_box_->text().trimmed()) {
+    return;  // an answer to a goal the user has since changed
+  }
+  query_answers_->clear();
+  query_answers_->addItems(answers);
+  if (answers.isEmpty() && error.isEmpty()) {
+    query_answers_->addItem(tr("(no answer: probability 0)"));
+  }
+  query_error_->setText(error);
+  query_error_->setVisible(!error.isEmpty());
+}
+
+QStringList MainWindow::queryAnswers() const {
+  QStringList answers;
+  for (int i = 0; i < query_answers_->count(); ++i) {
+    answers << query_answers_->item(i)->text();
+  }
+  return answers;
+}
+
+QString MainWindow::queryError() const {
+  return query_error_->text();
 }
 
 void MainWindow::createStatusBar() {
@@ -210,6 +260,7 @@ void MainWindow::connectController() {
   connect(controller_, &ReplayController::playingChanged, this, &MainWindow::onPlayingChanged);
   connect(controller_, &ReplayController::finished, this, &MainWindow::onFinished);
   connect(controller_, &ReplayController::failed, this, &MainWindow::onFailed);
+  connect(controller_, &ReplayController::queryAnswered, this, &MainWindow::onQueryAnswered);
   onPlayingChanged(controller_->isPlaying());
 }
 

@@ -9,6 +9,8 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QLineEdit;
+class QListWidget;
 class QSortFilterProxyModel;
 class QTableView;
 
@@ -54,6 +56,11 @@ class MainWindow : public QMainWindow {
   QString timeLabelText() const;
   /// The last failure reported by the controller, empty if none.
   QString errorText() const { return error_text_; }
+  /// The query box ("query_box") asks the reasoner its goal after every frame; these are the
+  /// answers last shown, each "0.910  under(block-1,cup-2)", or the error.
+  QStringList queryAnswers() const;
+  QString queryError() const;
+
   /// The newest snapshot received (applied or about to be), or null before the first.
   const SnapshotPtr& latestSnapshot() const { return latest_; }
 
@@ -71,6 +78,7 @@ class MainWindow : public QMainWindow {
   void onRestart();
   void togglePlay();
   void showAbout();
+  void onQueryAnswered(const QString& goal, const QStringList& answers, const QString& error);
 
   ReplayController* controller_;
   AnchorTableModel* anchor_model_ = nullptr;
@@ -78,6 +86,9 @@ class MainWindow : public QMainWindow {
   QSortFilterProxyModel* anchor_proxy_ = nullptr;
   QTableView* anchor_view_ = nullptr;
   QTableView* event_view_ = nullptr;
+  QLineEdit* query_box_ = nullptr;
+  QListWidget* query_answers_ = nullptr;
+  QLabel* query_error_ = nullptr;
   QLabel* error_label_ = nullptr;
   ElidedLabel* matcher_label_ = nullptr;
   QLabel* frame_label_ = nullptr;

@@ -71,6 +71,12 @@ class ReplayWorker : public QObject {
     reasoner_pending_ = true;
   }
 
+  /// The goal asked after every frame from now on (empty: none), and once right away.
+  void setQuery(const QString& goal) {
+    query_ = goal.trimmed();
+    answerQuery();
+  }
+
   void setSpeed(double speed) {
     speed_ = speed;
     if (playing_) {
@@ -84,6 +90,7 @@ class ReplayWorker : public QObject {
   void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
   void finishedRun(quint64 generation);
   void failedWith(quint64 generation, QString message);
+  void queryAnswered(QString goal, QStringList answers, QString error);
   void playingChanged(bool playing);
 
  private:
@@ -139,6 +146,7 @@ class ReplayWorker : public QObject {
       auto snapshot = runner_->step();
       last_time_s_ = snapshot->time_s;
       emit snapshotMade(generation_, std::move(snapshot));
+      answerQuery();
     } catch (const std::exception& error) {
       timer_.stop();
       setPlaying(false);
@@ -154,6 +162,30 @@ class ReplayWorker : public QObject {
     return true;
   }
 
+  // Asks the standing query of the reasoner, here on the worker thread, where the reasoner's
+  // particles live.
+  void answerQuery() {
+    if (query_.isEmpty()) {
+      return;
+    }
+    QStringList answers;
+    QString error;
+    if (!runner_->reasoner()) {
+      error = tr("no reasoner: anchoring alone");
+    } else {
+      try {
+        for (const pipeline::ReasonerAnswer& answer :
+             runner_->reasoner()->query(query_.toStdString())) {
+          answers << QStringLiteral("%1  %2").arg(QString::number(answer.probability, 'f', 3),
+                                                  QString::fromStdString(answer.instance));
+        }
+      } catch (const std::exception& e) {
+        error = QString::fromStdString(e.what());
+      }
+    }
+    emit queryAnswered(query_, answers, error);
+  }
+
   std::unique_ptr<pipeline::PerceptSource> source_;
   anchoring::AnchoringSystem::Params params_;
   std::shared_ptr<const anchoring::Matcher> matcher_;
@@ -167,6 +199,7 @@ class ReplayWorker : public QObject {
   bool playing_ = false;
   quint64 generation_ = 0;
   ReplayController::ReasonerFactory reasoner_factory_;
+  QString query_;
   bool reasoner_pending_ = false;
 };
 
@@ -205,6 +238,7 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
     }
   });
   connect(worker_, &ReplayWorker::playingChanged, this, &ReplayController::onWorkerPlayingChanged);
+  connect(worker_, &ReplayWorker::queryAnswered, this, &ReplayController::queryAnswered);
 
   thread_.setObjectName(QStringLiteral("anchorlab-replay"));
   thread_.start();
@@ -217,6 +251,11 @@ void ReplayController::setReasonerFactory(ReasonerFactory factory) {
         worker->setReasonerFactory(std::move(f));
       },
       Qt::QueuedConnection);
+}
+
+void ReplayController::setQuery(const QString& goal) {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, goal] { w->setQuery(goal); }, Qt::QueuedConnection);
 }
 
 ReplayController::~ReplayController() {

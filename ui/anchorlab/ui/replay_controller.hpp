@@ -7,6 +7,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QThread>
 
 #include <anchorlab/anchoring/anchoring_system.hpp>
@@ -50,6 +51,10 @@ class ReplayController : public QObject {
   /// not load) fails the run with its message.
   void setReasonerFactory(ReasonerFactory factory);
 
+  /// Asks the reasoner `goal` (e.g. "under(block-1, C)") now and after every frame, answering
+  /// through queryAnswered; an empty goal stops asking.
+  void setQuery(const QString& goal);
+
   ReplayController(const ReplayController&) = delete;
   ReplayController& operator=(const ReplayController&) = delete;
 
@@ -83,6 +88,9 @@ class ReplayController : public QObject {
   void playingChanged(bool playing);
   /// Processing a frame threw; playing stopped. `message` is the exception's what().
   void failed(QString message);
+  /// The answers of the standing query, each "0.910  under(block-1,cup-2)", most probable
+  /// first; or `error` (the goal does not parse, no reasoner).
+  void queryAnswered(QString goal, QStringList answers, QString error);
 
  private:
   void onWorkerPlayingChanged(bool playing);
