@@ -87,11 +87,16 @@ ensure_tables(Model) :-
 
 build_tables(Model) :-
     Tables = ['$ddc_trans'/3, '$ddc_static'/3, '$ddc_sdet'/2, '$ddc_patterns'/1,
-              '$ddc_keeps_statics'/1],
+              '$ddc_keeps_statics'/1, '$ddc_trans_goal'/3, '$ddc_static_goal'/3,
+              '$ddc_sdet_goal'/2],
     forall(member(Name/Arity, Tables),
            ( functor(H, Name, Arity), dynamic(Model:Name/Arity), retractall(Model:H) )),
     forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
            table_clause(Kind, Model, Head, Dist, Body)),
+    % The compiled bodies need every static_det head: a goal is a helper call or plain Prolog
+    % by whether a static_det head unifies with it (holds/2).
+    forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
+           compile_clause(Kind, Model, Head, Dist, Body)),
     findall(P, ( ddc_clause(Model, Kind, Head, _, _, _), memberchk(Kind, [transition, transition_det]),
                  Head \= observation(_),
                  functor(Head, Name, Arity), functor(P, Name, Arity) ),
@@ -112,6 +117,77 @@ table_clause(transition, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(
 table_clause(transition_det, Model, Head, Dist, Body) :- assertz(Model:'$ddc_trans'(Head, Dist, Body)).
 table_clause(static, Model, Head, Dist, Body) :- assertz(Model:'$ddc_static'(Head, Dist, Body)).
 table_clause(static_det, Model, Head, _, Body) :- assertz(Model:'$ddc_sdet'(Head, Body)).
+
+% Each body also as a Prolog clause, compiled once per model: holds/2's dispatch on the body's
+% shape ran for every goal of every body of every particle, and was most of a step. The clause
+% '$ddc_trans_goal'(Head, Dist, Ctx) :- Goal holds exactly when holds(Body, Ctx) does, with the
+% same solutions in the same order (compile_body/4). holds/2 stays for queries.
+compile_clause(Kind, Model, Head, Dist, Body) :-
+    compile_body(Body, Model, Ctx, Goal),
+    compiled_head(Kind, Head, Dist, Ctx, Compiled),
+    assertz(Model:(Compiled :- Goal)).
+
+compiled_head(transition, Head, Dist, Ctx, '$ddc_trans_goal'(Head, Dist, Ctx)).
+compiled_head(transition_det, Head, Dist, Ctx, '$ddc_trans_goal'(Head, Dist, Ctx)).
+compiled_head(static, Head, Dist, Ctx, '$ddc_static_goal'(Head, Dist, Ctx)).
+compiled_head(static_det, Head, _, Ctx, '$ddc_sdet_goal'(Head, Ctx)).
+
+%!  compile_body(+Body, +Model, ?Ctx, -Goal) is det.
+%   Goal, run in Model's module with Ctx the evaluation context, does what holds(Body, Ctx)
+%   does. Case by case as in holds/2 and in its order.
+compile_body(B, _, C, ddc_filter:holds(B, C)) :- runtime_shape(B), !.
+compile_body(true, _, _, true) :- !.
+compile_body((A, B), M, C, (GA, GB)) :- !,
+    compile_body(A, M, C, GA), compile_body(B, M, C, GB).
+compile_body((Co -> T ; E), M, C, (GCo -> GT ; GE)) :- !,
+    compile_body(Co, M, C, GCo), compile_body(T, M, C, GT), compile_body(E, M, C, GE).
+compile_body((A ; B), M, C, (GA ; GB)) :- !,
+    compile_body(A, M, C, GA), compile_body(B, M, C, GB).
+compile_body((Co -> T), M, C, (GCo -> GT)) :- !,
+    compile_body(Co, M, C, GCo), compile_body(T, M, C, GT).
+compile_body(\+ A, M, C, \+ GA) :- !,
+    compile_body(A, M, C, GA).
+compile_body(findall_forward(T, G, L), M, C, findall(T, GG, L)) :- !,
+    compile_body(G, M, C, GG).
+compile_body((X:(t+1) ~= V), _, C, ddc_filter:next_value(C, X, V)) :- !.
+compile_body((X:t ~= V), _, C, ddc_filter:now_value(C, X, V)) :- !.
+compile_body((current(X) ~= V), _, C, ddc_filter:now_value(C, X, V)) :- !.
+compile_body(X:(t+1), _, C, ddc_filter:next_value(C, X, true)) :- !.
+compile_body(X:t, _, C, ddc_filter:now_value(C, X, true)) :- !.
+compile_body((observation(O) ~= V), _, C, ddc_filter:observation_value(C, O, V)) :- !.
+compile_body((X ~= V), _, C, ddc_filter:static_value(C, X, V)) :- !.
+compile_body(G, M, C, Goal) :-
+    callable(G),
+    findall(H, ddc_clause(M, static_det, H, _, _, _), Heads),
+    Heads \== [],
+    \+ \+ memberchk(G, Heads),
+    !,
+    % holds/2 calls a static_det helper only if one of its heads unifies with the goal as it is
+    % when called; a head more general than the goal as written always does.
+    (   member(H, Heads), subsumes_term(H, G)
+    ->  Goal = '$ddc_sdet_goal'(G, C)
+    ;   Goal = ( \+ \+ '$ddc_sdet'(G, _) -> '$ddc_sdet_goal'(G, C) ; G )
+    ).
+compile_body(G, _, _, Goal) :-
+    % Plain Prolog, as call(M:G): a cut in it is local to it.
+    (   plain_inline(G) -> Goal = G ; Goal = call(G) ).
+
+% A goal whose case in holds/2 depends on what its variables are bound to when it runs (the
+% case's head would bind them): left to holds/2 then.
+runtime_shape(B) :- var(B), !.
+runtime_shape((A ; _)) :- var(A), !.
+runtime_shape((X ~= _)) :- var(X), !.
+runtime_shape((X:T ~= _)) :- ( var(X) ; var(T) ), !.
+runtime_shape(_:T) :- var(T), !.
+
+% A plain goal that can stand in the compiled clause as it is: no cut to escape it, no control
+% construct whose meaning the clause would change.
+plain_inline(G) :-
+    callable(G),
+    \+ G = !,
+    \+ G = (_ *-> _),
+    \+ G = (_ , _), \+ G = (_ ; _), \+ G = (_ -> _), \+ G = (\+ _),
+    \+ G = _:_.
 
 unique_variants([], Acc, Out) :- reverse(Acc, Out).
 unique_variants([P|Ps], Acc, Out) :-
@@ -225,7 +301,7 @@ likelihoods([E|Es], Ctx, W0, W) :-
 
 likelihood((observation(O) ~= V), Ctx, W0, W) :-
     arg(1, Ctx, Model),
-    (   Model:'$ddc_trans'(observation(O), Dist, Body), holds(Body, Ctx)
+    (   Model:'$ddc_trans_goal'(observation(O), Dist, Ctx)
     ->  ddc_density(Dist, V, P),
         W is W0 * P
     ;   W = W0  % no clause defines this observation here: it says nothing of the particle
@@ -234,8 +310,7 @@ likelihood((observation(O) ~= V), Ctx, W0, W) :-
 % Every ground instance of Head whose clause body holds gets its value at t+1.
 define_next(Ctx, Head) :-
     arg(1, Ctx, Model),
-    Model:'$ddc_trans'(Head, Dist, Body),
-    holds(Body, Ctx),
+    Model:'$ddc_trans_goal'(Head, Dist, Ctx),
     ground(Head),
     ensure_next(Ctx, Head, Dist).
 
@@ -262,11 +337,11 @@ next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
 next_entries(ctx(_, _, Trie, Kept, Ev, _, _), Key, Pairs) :-
     findall(Key-V, trie_gen(Trie, Key, V), Sampled),
     (   \+ Key \= observation(_)
-    ->  findall(Key-V, gen_assoc(Key, Ev, V), Given)
+    ->  findall(Key-V, assoc_range(Key, Ev, V), Given)
     ;   Given = []
     ),
     (   \+ Key \= static(_)
-    ->  findall(K-V, ( gen_assoc(K, Kept, V), K = static(_), K = Key ), Statics)
+    ->  findall(Key-V, ( Key = static(_), assoc_range(Key, Kept, V) ), Statics)
     ;   Statics = []
     ),
     append([Sampled, Given, Statics], All),
@@ -291,7 +366,7 @@ define_one(Ctx, Head) :-
     Ctx = ctx(Model, _, _, _, _, Gen, Memo),
     arg(1, Gen, G0),
     \+ trie_lookup(Memo, none(Head), G0),
-    (   once(( Model:'$ddc_trans'(Head, Dist, Body), holds(Body, Ctx) ))
+    (   once(Model:'$ddc_trans_goal'(Head, Dist, Ctx))
     ->  ensure_next(Ctx, Head, Dist)
     ;   arg(1, Gen, G0)
     ->  trie_update(Memo, none(Head), G0),
@@ -301,7 +376,60 @@ define_one(Ctx, Head) :-
 
 now_value(Ctx, Head, Value) :-
     arg(2, Ctx, Now),
-    (   ground(Head) -> get_assoc(Head, Now, Value) ; gen_assoc(Head, Now, Value) ).
+    (   ground(Head) -> get_assoc(Head, Now, Value) ; assoc_range(Head, Now, Value) ).
+
+%!  assoc_range(+Pattern, +Assoc, -Value) is nondet.
+%   gen_assoc(Pattern, Assoc, Value) without the walk over the whole assoc: the keys that can
+%   unify with Pattern lie in one range of the standard order (those of one functor, of one
+%   first argument, ...), so only the subtrees that reach into it are entered. Same solutions,
+%   in the same (ascending) order. A body reading attributes(A):t with A unbound walked every
+%   key of the state.
+assoc_range(_, t, _) :- !, fail.
+assoc_range(P, t(K, V, _, L, R), Val) :-
+    key_order(P, K, O),
+    (   O = (<)
+    ->  assoc_range(P, R, Val)
+    ;   O = (>)
+    ->  assoc_range(P, L, Val)
+    ;   (   assoc_range(P, L, Val)
+        ;   P = K, Val = V
+        ;   assoc_range(P, R, Val)
+        )
+    ).
+
+% key_order(+Pattern, +Key, -Order): (<) if Key comes before every key unifying with Pattern
+% in the standard order, (>) if after all of them, (=) if it may be one of them (or has some
+% on either side). Arguments are compared left to right until the first one that is not
+% ground: the order of what follows it says nothing about the keys that unify.
+key_order(P, K, O) :-
+    (   var(P)
+    ->  O = (=)
+    ;   ground(P)
+    ->  compare(O, K, P)
+    ;   compound(K)
+    ->  compound_name_arity(P, PN, PA),
+        compound_name_arity(K, KN, KA),
+        (   KA =\= PA
+        ->  compare(O, KA, PA)
+        ;   KN \== PN
+        ->  compare(O, KN, PN)
+        ;   args_order(1, PA, P, K, O)
+        )
+    ;   O = (<)  % P is compound: every key that is not comes before
+    ).
+
+args_order(I, N, P, K, O) :-
+    (   I > N
+    ->  O = (=)
+    ;   arg(I, P, PI),
+        arg(I, K, KI),
+        key_order(PI, KI, OI),
+        (   OI == (=), ground(PI)
+        ->  I1 is I + 1,
+            args_order(I1, N, P, K, O)
+        ;   O = OI
+        )
+    ).
 
 % observation(O) ~= V in a body: the evidence (or an observation a body sampled at t+1).
 observation_value(Ctx, O, V) :-
@@ -313,7 +441,7 @@ observation_value(Ctx, O, V) :-
         ->  next_entries(Ctx, Key, Pairs),
             member(Key-V, Pairs)
         ;   arg(5, Ctx, Ev),
-            gen_assoc(Key, Ev, V)
+            assoc_range(Key, Ev, V)
         )
     ).
 
@@ -345,7 +473,7 @@ static_value(Ctx, X, V) :-
     Key = static(X),
     (   get_assoc(Key, Now, V0) -> V = V0
     ;   trie_lookup(Trie, Key, V0) -> V = V0
-    ;   M:'$ddc_static'(X, Dist, Body), holds(Body, Ctx)
+    ;   M:'$ddc_static_goal'(X, Dist, Ctx)
     ->  ddc_sample(Dist, V0),
         put_next(Ctx, static(X), V0),
         V = V0
