@@ -54,7 +54,11 @@ ddc_step(Model, Evidence, Options) :-
     % The evidence is the same for every particle: one assoc for all of them.
     empty_assoc(Empty),
     give_evidence(Evidence, Empty, Ev),
-    step_particles(Ps, step(Model, Patterns, Evidence, Ev, Keeps), Weighted),
+    % Reads of the evidence with unbound arguments give the same answers in every particle:
+    % found once a step (evidence_range/3).
+    trie_new(EvCache),
+    step_particles(Ps, step(Model, Patterns, Evidence, Ev, Keeps, EvCache), Weighted),
+    trie_destroy(EvCache),
     normalise(Weighted, Normal),
     length(Normal, N),
     sum_squared_weights(Normal, 0.0, Sq),
@@ -200,17 +204,19 @@ step_particles([P|Ps], Step, [Q|Qs]) :-
     step_particles(Ps, Step, Qs).
 
 % One particle: the next state, and its weight times the likelihood of the evidence.
-% The evaluation context ctx(Model, Now, Next, Kept, Evidence, Gen, Memo) is passed down, not a
+% The evaluation context ctx(Model, Now, Next, Kept, Evidence, Gen, Memo, EvCache) is passed
+% down, not a
 % global: Now is the particle's state at t; Next a trie of what is sampled at t+1
 % (non-backtrackable like the nb_setval it replaces, but each write copies only the new entry);
 % Kept the assoc whose static(_) entries the state keeps (Now), Evidence the step's
 % observations. The state at t+1 is Kept's statics, the evidence and the trie, without the
 % observations. Gen = gen(N) counts the writes to Next; Memo (a trie) remembers evaluations
-% that wrote nothing (see define_all/2).
-step_particle(step(Model, Patterns, Evidence, Ev, Keeps), W-Now, W1-Next) :-
+% that wrote nothing (see define_all/2); EvCache (a trie, one a step) the evidence's answers
+% to partly bound reads (evidence_range/3).
+step_particle(step(Model, Patterns, Evidence, Ev, Keeps, EvCache), W-Now, W1-Next) :-
     trie_new(Trie),
     trie_new(Memo),
-    Ctx = ctx(Model, Now, Trie, Now, Ev, gen(0), Memo),
+    Ctx = ctx(Model, Now, Trie, Now, Ev, gen(0), Memo, EvCache),
     define_patterns(Patterns, Ctx),
     % What the likelihoods' bodies sample is not part of the state (as before).
     findall(K-V, trie_gen(Trie, K, V), Defined0),
@@ -234,7 +240,7 @@ define_patterns([Head|Heads], Ctx) :-
 % writes nothing and draws no random number: it is skipped (models read non-ground t+1
 % variables from many bodies, which re-ran whole clause groups per particle).
 define_all(Ctx, Head) :-
-    Ctx = ctx(_, _, _, _, _, Gen, Memo),
+    Ctx = ctx(_, _, _, _, _, Gen, Memo, _),
     arg(1, Gen, G0),
     (   trie_lookup(Memo, all(Head), G0)
     ->  true
@@ -247,7 +253,7 @@ define_all(Ctx, Head) :-
 
 % Writes Key's value at t+1 and counts the write.
 put_next(Ctx, Key, Value) :-
-    Ctx = ctx(_, _, Trie, _, _, Gen, _),
+    Ctx = ctx(_, _, Trie, _, _, Gen, _, _),
     trie_insert(Trie, Key, Value),
     arg(1, Gen, G0),
     G is G0 + 1,
@@ -323,7 +329,7 @@ ensure_next(Ctx, Head, Dist) :-
 
 % The value of ground Key at t+1 if it has one: sampled, given as evidence, or a kept static.
 % The three hold distinct keys: a key is only sampled when none of them has it.
-next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
+next_entry(ctx(_, _, Trie, Kept, Ev, _, _, _), Key, Value) :-
     (   trie_lookup(Trie, Key, V0)
     ->  Value = V0
     ;   Key = observation(_)
@@ -334,10 +340,11 @@ next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
 
 % Every Key-Value at t+1 unifying with non-ground Key, in the standard order of the keys (the
 % order gen_assoc/3 gave when the state at t+1 was one assoc).
-next_entries(ctx(_, _, Trie, Kept, Ev, _, _), Key, Pairs) :-
+next_entries(Ctx, Key, Pairs) :-
+    Ctx = ctx(_, _, Trie, Kept, _, _, _, _),
     findall(Key-V, trie_gen(Trie, Key, V), Sampled),
     (   \+ Key \= observation(_)
-    ->  findall(Key-V, assoc_range(Key, Ev, V), Given)
+    ->  evidence_range(Ctx, Key, Given)
     ;   Given = []
     ),
     (   \+ Key \= static(_)
@@ -363,7 +370,7 @@ next_value(Ctx, Head, Value) :-
 % Ground Head by the first clause whose body holds; fails if none does. A failure that wrote
 % nothing is remembered like define_all/2's runs.
 define_one(Ctx, Head) :-
-    Ctx = ctx(Model, _, _, _, _, Gen, Memo),
+    Ctx = ctx(Model, _, _, _, _, Gen, Memo, _),
     arg(1, Gen, G0),
     \+ trie_lookup(Memo, none(Head), G0),
     (   once(Model:'$ddc_trans_goal'(Head, Dist, Ctx))
@@ -440,9 +447,25 @@ observation_value(Ctx, O, V) :-
         (   trie_gen(Trie, Key, _)
         ->  next_entries(Ctx, Key, Pairs),
             member(Key-V, Pairs)
-        ;   arg(5, Ctx, Ev),
-            assoc_range(Key, Ev, V)
+        ;   evidence_range(Ctx, Key, Given),
+            member(Key-V, Given)
         )
+    ).
+
+% The Key-Value pairs of the evidence unifying with non-ground Key, in ascending order of the
+% keys; kept for the step by Key's variant (occluders_near/2 and containers_near/2 read every
+% observed position in every particle).
+evidence_range(Ctx, Key, Pairs) :-
+    arg(8, Ctx, Cache),
+    (   trie_lookup(Cache, Key, Pairs0)
+    ->  Pairs = Pairs0
+    ;   arg(5, Ctx, Ev),
+        findall(Key-V, assoc_range(Key, Ev, V), Pairs0),
+        (   ground(Pairs0)
+        ->  trie_insert(Cache, Key, Pairs0)
+        ;   true
+        ),
+        Pairs = Pairs0
     ).
 
 %!  holds(+Body, +Ctx) is nondet.
@@ -469,7 +492,7 @@ holds(G, C) :- arg(1, C, M), call(M:G).
 
 % A static random variable, sampled once per particle, kept under static(X) in its state.
 static_value(Ctx, X, V) :-
-    Ctx = ctx(M, Now, Trie, _, _, _, _),
+    Ctx = ctx(M, Now, Trie, _, _, _, _, _),
     Key = static(X),
     (   get_assoc(Key, Now, V0) -> V = V0
     ;   trie_lookup(Trie, Key, V0) -> V = V0
@@ -523,7 +546,8 @@ ddc_query(Model, Goal, Answers) :-
 query_particle(Model, S, Empty, Goal) :-
     trie_new(Trie),
     trie_new(Memo),
-    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty, gen(0), Memo)).
+    trie_new(EvCache),
+    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty, gen(0), Memo, EvCache)).
 
 query_holds(current(X) ~= V, C) :- !, holds((X:t ~= V), C).
 query_holds(current(G), C) :- !, holds(G:t, C).

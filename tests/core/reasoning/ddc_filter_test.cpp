@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -148,6 +149,57 @@ half:t+1 <- ( coin:t+1 ~= heads -> true ).
   ASSERT_EQ(half.size(), 1u);
   EXPECT_NEAR(half[0].probability, won, 1e-9);
   fs::remove(path);
+}
+
+// Bodies are compiled into Prolog clauses per model: a goal is a static_det helper only if one
+// of the helper's heads unifies with it when it runs (else it is plain Prolog, here the fact
+// kind(b)), a cut in a plain goal stays local to it, and disjunctions, negations and
+// findall_forward/3 read random variables as before.
+TEST(DdcFilterClassTest, CompiledBodiesKeepTheInterpretersMeaning) {
+  const std::string path = writeModel("compiled.pl", R"(item(a).
+item(b).
+item(c).
+kind(a) := true.
+kind(b).
+first_item(I) :- item(I), !.
+flag(I):t+1 <- item(I), kind(I).
+first(I):t+1 <- first_item(J), I = J.
+mark(I):t+1 <- item(I), ( flag(I):t+1 ; I == c ), \+ first(I):t+1.
+count:t+1 ~ val(N) <- findall_forward(I, mark(I):t+1, Is), length(Is, N).
+)");
+  DdcFilter filter(path, {10, 1, 0.5});
+  filter.step({});
+  const auto instances = [&](const std::string& goal) {
+    std::vector<std::string> out;
+    for (const QueryAnswer& answer : filter.query(goal)) {
+      EXPECT_NEAR(answer.probability, 1.0, 1e-9) << answer.instance;
+      out.push_back(answer.instance);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(instances("flag(I)"), (std::vector<std::string>{"flag(a)", "flag(b)"}));
+  EXPECT_EQ(instances("first(I)"), (std::vector<std::string>{"first(a)"}));
+  EXPECT_EQ(instances("mark(I)"), (std::vector<std::string>{"mark(b)", "mark(c)"}));
+  EXPECT_EQ(instances("count ~= N"), (std::vector<std::string>{"count~=2"}));
+  fs::remove(path);
+}
+
+// assoc_range/3 (partly bound reads of a state) gives gen_assoc/3's answers in its order, for
+// patterns bound in any argument and keys of every type.
+TEST(DdcFilterTest, AssocRangeMatchesGenAssoc) {
+  const std::string goal =
+      "Keys = [a, b, 1, 2.0, 3, \"s\", f(1), f(2), f(a), g(1), f(1, 2), f(a, b), f(b, a), "
+      "h(f(1), x), h(f(2), y), h(g(1), y), h(f(1), z), observation(pos(c)), "
+      "observation(pos(d)), observation(attributes(c)), observation(unseen(c)), "
+      "pos(c), pos(d), hidden(c)], "
+      "findall(K-v(K), member(K, Keys), Pairs), list_to_assoc(Pairs, A), "
+      "Patterns = [_, f(_), f(_, _), f(a, _), f(_, a), h(f(_), _), h(_, y), h(f(1), _), "
+      "h(f(X), X), observation(pos(_)), observation(_), pos(_), q(_), g(_), f(1, _)], "
+      "findall(P, ( member(P, Patterns), findall(P-V, gen_assoc(P, A, V), L1), "
+      "findall(P-V, ddc_filter:assoc_range(P, A, V), L2), L1 \\== L2 ), Bad), "
+      "length(Bad, N)";
+  EXPECT_EQ(valueOf(goal, "N"), "0");
 }
 
 TEST(DdcFilterClassTest, AModelThatDoesNotLoadIsAnInputErrorWithItsLine) {
