@@ -54,7 +54,11 @@ ddc_step(Model, Evidence, Options) :-
     % The evidence is the same for every particle: one assoc for all of them.
     empty_assoc(Empty),
     give_evidence(Evidence, Empty, Ev),
-    step_particles(Ps, step(Model, Patterns, Evidence, Ev, Keeps), Weighted),
+    % Reads of the evidence with unbound arguments give the same answers in every particle:
+    % found once a step (evidence_range/3).
+    trie_new(EvCache),
+    step_particles(Ps, step(Model, Patterns, Evidence, Ev, Keeps, EvCache), Weighted),
+    trie_destroy(EvCache),
     normalise(Weighted, Normal),
     length(Normal, N),
     sum_squared_weights(Normal, 0.0, Sq),
@@ -87,11 +91,16 @@ ensure_tables(Model) :-
 
 build_tables(Model) :-
     Tables = ['$ddc_trans'/3, '$ddc_static'/3, '$ddc_sdet'/2, '$ddc_patterns'/1,
-              '$ddc_keeps_statics'/1],
+              '$ddc_keeps_statics'/1, '$ddc_trans_goal'/3, '$ddc_static_goal'/3,
+              '$ddc_sdet_goal'/2],
     forall(member(Name/Arity, Tables),
            ( functor(H, Name, Arity), dynamic(Model:Name/Arity), retractall(Model:H) )),
     forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
            table_clause(Kind, Model, Head, Dist, Body)),
+    % The compiled bodies need every static_det head: a goal is a helper call or plain Prolog
+    % by whether a static_det head unifies with it (holds/2).
+    forall(ddc_clause(Model, Kind, Head, Dist, Body, _),
+           compile_clause(Kind, Model, Head, Dist, Body)),
     findall(P, ( ddc_clause(Model, Kind, Head, _, _, _), memberchk(Kind, [transition, transition_det]),
                  Head \= observation(_),
                  functor(Head, Name, Arity), functor(P, Name, Arity) ),
@@ -113,6 +122,77 @@ table_clause(transition_det, Model, Head, Dist, Body) :- assertz(Model:'$ddc_tra
 table_clause(static, Model, Head, Dist, Body) :- assertz(Model:'$ddc_static'(Head, Dist, Body)).
 table_clause(static_det, Model, Head, _, Body) :- assertz(Model:'$ddc_sdet'(Head, Body)).
 
+% Each body also as a Prolog clause, compiled once per model: holds/2's dispatch on the body's
+% shape ran for every goal of every body of every particle, and was most of a step. The clause
+% '$ddc_trans_goal'(Head, Dist, Ctx) :- Goal holds exactly when holds(Body, Ctx) does, with the
+% same solutions in the same order (compile_body/4). holds/2 stays for queries.
+compile_clause(Kind, Model, Head, Dist, Body) :-
+    compile_body(Body, Model, Ctx, Goal),
+    compiled_head(Kind, Head, Dist, Ctx, Compiled),
+    assertz(Model:(Compiled :- Goal)).
+
+compiled_head(transition, Head, Dist, Ctx, '$ddc_trans_goal'(Head, Dist, Ctx)).
+compiled_head(transition_det, Head, Dist, Ctx, '$ddc_trans_goal'(Head, Dist, Ctx)).
+compiled_head(static, Head, Dist, Ctx, '$ddc_static_goal'(Head, Dist, Ctx)).
+compiled_head(static_det, Head, _, Ctx, '$ddc_sdet_goal'(Head, Ctx)).
+
+%!  compile_body(+Body, +Model, ?Ctx, -Goal) is det.
+%   Goal, run in Model's module with Ctx the evaluation context, does what holds(Body, Ctx)
+%   does. Case by case as in holds/2 and in its order.
+compile_body(B, _, C, ddc_filter:holds(B, C)) :- runtime_shape(B), !.
+compile_body(true, _, _, true) :- !.
+compile_body((A, B), M, C, (GA, GB)) :- !,
+    compile_body(A, M, C, GA), compile_body(B, M, C, GB).
+compile_body((Co -> T ; E), M, C, (GCo -> GT ; GE)) :- !,
+    compile_body(Co, M, C, GCo), compile_body(T, M, C, GT), compile_body(E, M, C, GE).
+compile_body((A ; B), M, C, (GA ; GB)) :- !,
+    compile_body(A, M, C, GA), compile_body(B, M, C, GB).
+compile_body((Co -> T), M, C, (GCo -> GT)) :- !,
+    compile_body(Co, M, C, GCo), compile_body(T, M, C, GT).
+compile_body(\+ A, M, C, \+ GA) :- !,
+    compile_body(A, M, C, GA).
+compile_body(findall_forward(T, G, L), M, C, findall(T, GG, L)) :- !,
+    compile_body(G, M, C, GG).
+compile_body((X:(t+1) ~= V), _, C, ddc_filter:next_value(C, X, V)) :- !.
+compile_body((X:t ~= V), _, C, ddc_filter:now_value(C, X, V)) :- !.
+compile_body((current(X) ~= V), _, C, ddc_filter:now_value(C, X, V)) :- !.
+compile_body(X:(t+1), _, C, ddc_filter:next_value(C, X, true)) :- !.
+compile_body(X:t, _, C, ddc_filter:now_value(C, X, true)) :- !.
+compile_body((observation(O) ~= V), _, C, ddc_filter:observation_value(C, O, V)) :- !.
+compile_body((X ~= V), _, C, ddc_filter:static_value(C, X, V)) :- !.
+compile_body(G, M, C, Goal) :-
+    callable(G),
+    findall(H, ddc_clause(M, static_det, H, _, _, _), Heads),
+    Heads \== [],
+    \+ \+ memberchk(G, Heads),
+    !,
+    % holds/2 calls a static_det helper only if one of its heads unifies with the goal as it is
+    % when called; a head more general than the goal as written always does.
+    (   member(H, Heads), subsumes_term(H, G)
+    ->  Goal = '$ddc_sdet_goal'(G, C)
+    ;   Goal = ( \+ \+ '$ddc_sdet'(G, _) -> '$ddc_sdet_goal'(G, C) ; G )
+    ).
+compile_body(G, _, _, Goal) :-
+    % Plain Prolog, as call(M:G): a cut in it is local to it.
+    (   plain_inline(G) -> Goal = G ; Goal = call(G) ).
+
+% A goal whose case in holds/2 depends on what its variables are bound to when it runs (the
+% case's head would bind them): left to holds/2 then.
+runtime_shape(B) :- var(B), !.
+runtime_shape((A ; _)) :- var(A), !.
+runtime_shape((X ~= _)) :- var(X), !.
+runtime_shape((X:T ~= _)) :- ( var(X) ; var(T) ), !.
+runtime_shape(_:T) :- var(T), !.
+
+% A plain goal that can stand in the compiled clause as it is: no cut to escape it, no control
+% construct whose meaning the clause would change.
+plain_inline(G) :-
+    callable(G),
+    \+ G = !,
+    \+ G = (_ *-> _),
+    \+ G = (_ , _), \+ G = (_ ; _), \+ G = (_ -> _), \+ G = (\+ _),
+    \+ G = _:_.
+
 unique_variants([], Acc, Out) :- reverse(Acc, Out).
 unique_variants([P|Ps], Acc, Out) :-
     (   member(Q, Acc), Q =@= P -> Acc1 = Acc ; Acc1 = [P|Acc] ),
@@ -124,17 +204,19 @@ step_particles([P|Ps], Step, [Q|Qs]) :-
     step_particles(Ps, Step, Qs).
 
 % One particle: the next state, and its weight times the likelihood of the evidence.
-% The evaluation context ctx(Model, Now, Next, Kept, Evidence, Gen, Memo) is passed down, not a
+% The evaluation context ctx(Model, Now, Next, Kept, Evidence, Gen, Memo, EvCache) is passed
+% down, not a
 % global: Now is the particle's state at t; Next a trie of what is sampled at t+1
 % (non-backtrackable like the nb_setval it replaces, but each write copies only the new entry);
 % Kept the assoc whose static(_) entries the state keeps (Now), Evidence the step's
 % observations. The state at t+1 is Kept's statics, the evidence and the trie, without the
 % observations. Gen = gen(N) counts the writes to Next; Memo (a trie) remembers evaluations
-% that wrote nothing (see define_all/2).
-step_particle(step(Model, Patterns, Evidence, Ev, Keeps), W-Now, W1-Next) :-
+% that wrote nothing (see define_all/2); EvCache (a trie, one a step) the evidence's answers
+% to partly bound reads (evidence_range/3).
+step_particle(step(Model, Patterns, Evidence, Ev, Keeps, EvCache), W-Now, W1-Next) :-
     trie_new(Trie),
     trie_new(Memo),
-    Ctx = ctx(Model, Now, Trie, Now, Ev, gen(0), Memo),
+    Ctx = ctx(Model, Now, Trie, Now, Ev, gen(0), Memo, EvCache),
     define_patterns(Patterns, Ctx),
     % What the likelihoods' bodies sample is not part of the state (as before).
     findall(K-V, trie_gen(Trie, K, V), Defined0),
@@ -158,7 +240,7 @@ define_patterns([Head|Heads], Ctx) :-
 % writes nothing and draws no random number: it is skipped (models read non-ground t+1
 % variables from many bodies, which re-ran whole clause groups per particle).
 define_all(Ctx, Head) :-
-    Ctx = ctx(_, _, _, _, _, Gen, Memo),
+    Ctx = ctx(_, _, _, _, _, Gen, Memo, _),
     arg(1, Gen, G0),
     (   trie_lookup(Memo, all(Head), G0)
     ->  true
@@ -171,7 +253,7 @@ define_all(Ctx, Head) :-
 
 % Writes Key's value at t+1 and counts the write.
 put_next(Ctx, Key, Value) :-
-    Ctx = ctx(_, _, Trie, _, _, Gen, _),
+    Ctx = ctx(_, _, Trie, _, _, Gen, _, _),
     trie_insert(Trie, Key, Value),
     arg(1, Gen, G0),
     G is G0 + 1,
@@ -225,7 +307,7 @@ likelihoods([E|Es], Ctx, W0, W) :-
 
 likelihood((observation(O) ~= V), Ctx, W0, W) :-
     arg(1, Ctx, Model),
-    (   Model:'$ddc_trans'(observation(O), Dist, Body), holds(Body, Ctx)
+    (   Model:'$ddc_trans_goal'(observation(O), Dist, Ctx)
     ->  ddc_density(Dist, V, P),
         W is W0 * P
     ;   W = W0  % no clause defines this observation here: it says nothing of the particle
@@ -234,8 +316,7 @@ likelihood((observation(O) ~= V), Ctx, W0, W) :-
 % Every ground instance of Head whose clause body holds gets its value at t+1.
 define_next(Ctx, Head) :-
     arg(1, Ctx, Model),
-    Model:'$ddc_trans'(Head, Dist, Body),
-    holds(Body, Ctx),
+    Model:'$ddc_trans_goal'(Head, Dist, Ctx),
     ground(Head),
     ensure_next(Ctx, Head, Dist).
 
@@ -248,7 +329,7 @@ ensure_next(Ctx, Head, Dist) :-
 
 % The value of ground Key at t+1 if it has one: sampled, given as evidence, or a kept static.
 % The three hold distinct keys: a key is only sampled when none of them has it.
-next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
+next_entry(ctx(_, _, Trie, Kept, Ev, _, _, _), Key, Value) :-
     (   trie_lookup(Trie, Key, V0)
     ->  Value = V0
     ;   Key = observation(_)
@@ -259,14 +340,15 @@ next_entry(ctx(_, _, Trie, Kept, Ev, _, _), Key, Value) :-
 
 % Every Key-Value at t+1 unifying with non-ground Key, in the standard order of the keys (the
 % order gen_assoc/3 gave when the state at t+1 was one assoc).
-next_entries(ctx(_, _, Trie, Kept, Ev, _, _), Key, Pairs) :-
+next_entries(Ctx, Key, Pairs) :-
+    Ctx = ctx(_, _, Trie, Kept, _, _, _, _),
     findall(Key-V, trie_gen(Trie, Key, V), Sampled),
     (   \+ Key \= observation(_)
-    ->  findall(Key-V, gen_assoc(Key, Ev, V), Given)
+    ->  evidence_range(Ctx, Key, Given)
     ;   Given = []
     ),
     (   \+ Key \= static(_)
-    ->  findall(K-V, ( gen_assoc(K, Kept, V), K = static(_), K = Key ), Statics)
+    ->  findall(Key-V, ( Key = static(_), assoc_range(Key, Kept, V) ), Statics)
     ;   Statics = []
     ),
     append([Sampled, Given, Statics], All),
@@ -288,10 +370,10 @@ next_value(Ctx, Head, Value) :-
 % Ground Head by the first clause whose body holds; fails if none does. A failure that wrote
 % nothing is remembered like define_all/2's runs.
 define_one(Ctx, Head) :-
-    Ctx = ctx(Model, _, _, _, _, Gen, Memo),
+    Ctx = ctx(Model, _, _, _, _, Gen, Memo, _),
     arg(1, Gen, G0),
     \+ trie_lookup(Memo, none(Head), G0),
-    (   once(( Model:'$ddc_trans'(Head, Dist, Body), holds(Body, Ctx) ))
+    (   once(Model:'$ddc_trans_goal'(Head, Dist, Ctx))
     ->  ensure_next(Ctx, Head, Dist)
     ;   arg(1, Gen, G0)
     ->  trie_update(Memo, none(Head), G0),
@@ -301,7 +383,60 @@ define_one(Ctx, Head) :-
 
 now_value(Ctx, Head, Value) :-
     arg(2, Ctx, Now),
-    (   ground(Head) -> get_assoc(Head, Now, Value) ; gen_assoc(Head, Now, Value) ).
+    (   ground(Head) -> get_assoc(Head, Now, Value) ; assoc_range(Head, Now, Value) ).
+
+%!  assoc_range(+Pattern, +Assoc, -Value) is nondet.
+%   gen_assoc(Pattern, Assoc, Value) without the walk over the whole assoc: the keys that can
+%   unify with Pattern lie in one range of the standard order (those of one functor, of one
+%   first argument, ...), so only the subtrees that reach into it are entered. Same solutions,
+%   in the same (ascending) order. A body reading attributes(A):t with A unbound walked every
+%   key of the state.
+assoc_range(_, t, _) :- !, fail.
+assoc_range(P, t(K, V, _, L, R), Val) :-
+    key_order(P, K, O),
+    (   O = (<)
+    ->  assoc_range(P, R, Val)
+    ;   O = (>)
+    ->  assoc_range(P, L, Val)
+    ;   (   assoc_range(P, L, Val)
+        ;   P = K, Val = V
+        ;   assoc_range(P, R, Val)
+        )
+    ).
+
+% key_order(+Pattern, +Key, -Order): (<) if Key comes before every key unifying with Pattern
+% in the standard order, (>) if after all of them, (=) if it may be one of them (or has some
+% on either side). Arguments are compared left to right until the first one that is not
+% ground: the order of what follows it says nothing about the keys that unify.
+key_order(P, K, O) :-
+    (   var(P)
+    ->  O = (=)
+    ;   ground(P)
+    ->  compare(O, K, P)
+    ;   compound(K)
+    ->  compound_name_arity(P, PN, PA),
+        compound_name_arity(K, KN, KA),
+        (   KA =\= PA
+        ->  compare(O, KA, PA)
+        ;   KN \== PN
+        ->  compare(O, KN, PN)
+        ;   args_order(1, PA, P, K, O)
+        )
+    ;   O = (<)  % P is compound: every key that is not comes before
+    ).
+
+args_order(I, N, P, K, O) :-
+    (   I > N
+    ->  O = (=)
+    ;   arg(I, P, PI),
+        arg(I, K, KI),
+        key_order(PI, KI, OI),
+        (   OI == (=), ground(PI)
+        ->  I1 is I + 1,
+            args_order(I1, N, P, K, O)
+        ;   O = OI
+        )
+    ).
 
 % observation(O) ~= V in a body: the evidence (or an observation a body sampled at t+1).
 observation_value(Ctx, O, V) :-
@@ -312,9 +447,25 @@ observation_value(Ctx, O, V) :-
         (   trie_gen(Trie, Key, _)
         ->  next_entries(Ctx, Key, Pairs),
             member(Key-V, Pairs)
-        ;   arg(5, Ctx, Ev),
-            gen_assoc(Key, Ev, V)
+        ;   evidence_range(Ctx, Key, Given),
+            member(Key-V, Given)
         )
+    ).
+
+% The Key-Value pairs of the evidence unifying with non-ground Key, in ascending order of the
+% keys; kept for the step by Key's variant (occluders_near/2 and containers_near/2 read every
+% observed position in every particle).
+evidence_range(Ctx, Key, Pairs) :-
+    arg(8, Ctx, Cache),
+    (   trie_lookup(Cache, Key, Pairs0)
+    ->  Pairs = Pairs0
+    ;   arg(5, Ctx, Ev),
+        findall(Key-V, assoc_range(Key, Ev, V), Pairs0),
+        (   ground(Pairs0)
+        ->  trie_insert(Cache, Key, Pairs0)
+        ;   true
+        ),
+        Pairs = Pairs0
     ).
 
 %!  holds(+Body, +Ctx) is nondet.
@@ -341,11 +492,11 @@ holds(G, C) :- arg(1, C, M), call(M:G).
 
 % A static random variable, sampled once per particle, kept under static(X) in its state.
 static_value(Ctx, X, V) :-
-    Ctx = ctx(M, Now, Trie, _, _, _, _),
+    Ctx = ctx(M, Now, Trie, _, _, _, _, _),
     Key = static(X),
     (   get_assoc(Key, Now, V0) -> V = V0
     ;   trie_lookup(Trie, Key, V0) -> V = V0
-    ;   M:'$ddc_static'(X, Dist, Body), holds(Body, Ctx)
+    ;   M:'$ddc_static_goal'(X, Dist, Ctx)
     ->  ddc_sample(Dist, V0),
         put_next(Ctx, static(X), V0),
         V = V0
@@ -395,7 +546,8 @@ ddc_query(Model, Goal, Answers) :-
 query_particle(Model, S, Empty, Goal) :-
     trie_new(Trie),
     trie_new(Memo),
-    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty, gen(0), Memo)).
+    trie_new(EvCache),
+    query_holds(Goal, ctx(Model, S, Trie, Empty, Empty, gen(0), Memo, EvCache)).
 
 query_holds(current(X) ~= V, C) :- !, holds((X:t ~= V), C).
 query_holds(current(G), C) :- !, holds(G:t, C).
