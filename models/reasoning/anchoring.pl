@@ -34,8 +34,11 @@ observation(pos(A)):t+1 ~ gaussian(P, Cov) <- hidden(A):t, pos(A):t ~= P, reappe
 
 % Noise, as 3 x 3 covariances flattened row by row (m^2).
 observed_cov([1.0e-4, 0, 0, 0, 1.0e-4, 0, 0, 0, 1.0e-4]).     % 1 cm
-still_cov([1.0e-5, 0, 0, 0, 1.0e-5, 0, 0, 0, 1.0e-6]).        % 3 mm a frame, less in z
-carried_cov([2.5e-5, 0, 0, 0, 2.5e-5, 0, 0, 0, 1.0e-6]).      % 5 mm a frame
+% Hidden objects drift 1.5 mm a frame on the table (1 mm in z): 1.2 cm after 2 s at 30 Hz. A
+% broader cloud would lower the particle similarity of a reappearance that the mean predicts
+% well (models/README.md).
+still_cov([2.25e-6, 0, 0, 0, 2.25e-6, 0, 0, 0, 1.0e-6]).
+carried_cov([2.25e-6, 0, 0, 0, 2.25e-6, 0, 0, 0, 1.0e-6]).
 reappear_cov([2.5e-3, 0, 0, 0, 2.5e-3, 0, 0, 0, 2.5e-3]).     % 5 cm
 
 % Helpers over the attributes.

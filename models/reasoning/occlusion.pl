@@ -17,10 +17,12 @@ direct_occluder(A, O) := occluder(A):t+1 ~= O.
 occluded_by(A, O):t+1 <- direct_occluder(A, O).
 occluded_by(A, O):t+1 <- direct_occluder(A, B), occluded_by(B, O):t+1.
 
-% A hand carries what it hides: the hidden anchor moves as the hand moves.
+% A hand carries what it hides: the hidden anchor moves on the table as the hand moves. Its
+% height stays: the hand's seen centre drops as it closes over the object and rises as it lets
+% go of it, while the object is carried low and put back down on the table.
 pos(A):t+1 ~ gaussian(Q, Cov) <-
     hidden(A):t+1, carrier(A, H), pos(A):t ~= PA,
-    ( pos(H):t+1 ~= PH1, pos(H):t ~= PH0 -> shifted(PA, PH0, PH1, Q) ; Q = PA ),
+    ( pos(H):t+1 ~= PH1, pos(H):t ~= PH0 -> shifted_on_table(PA, PH0, PH1, Q) ; Q = PA ),
     carried_cov(Cov).
 carrier(A, H) := occluder(A):t+1 ~= H, class_of(H, Class), carrier_class(Class).
 moved_while_hidden(A) := carrier(A, _).
@@ -35,5 +37,6 @@ occluder_near(A, O) :=
 occlusion_reach(0.15).         % metres on the table
 carrier_class(hand).
 
-shifted([X, Y, Z], [X0, Y0, Z0], [X1, Y1, Z1], [QX, QY, QZ]) :-
-    QX is X + X1 - X0, QY is Y + Y1 - Y0, QZ is Z + Z1 - Z0.
+% [X, Y, Z] moved in x and y as the carrier moved from [X0, Y0, _] to [X1, Y1, _].
+shifted_on_table([X, Y, Z], [X0, Y0, _], [X1, Y1, _], [QX, QY, Z]) :-
+    QX is X + X1 - X0, QY is Y + Y1 - Y0.
