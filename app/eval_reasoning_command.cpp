@@ -118,6 +118,10 @@ int evalReasoningCommand(const QStringList& arguments) {
                     "'none'. Repeatable.",
                     "NAME|FILE"});
   parser.addOption({"games", "Seeded shell games of the second table (default 20).", "N"});
+  parser.addOption({"first-game",
+                    "Number of the first game (default 1): game g has seed g and 3 + (g - 1) "
+                    "mod 8 swaps, so a long evaluation can be split across processes.",
+                    "G"});
   parser.addOption({"perception", "pcl (default) or oracle.", "pcl|oracle"});
   parser.addOption({"matcher", "As for run.", "MODEL|default|rule"});
   parser.addOption({"json", "Write every figure to FILE (JSON).", "FILE"});
@@ -141,6 +145,11 @@ int evalReasoningCommand(const QStringList& arguments) {
       throw InputError("--games: expected a whole number ≥ 0, got '" +
                        parser.value("games").toStdString() + "'");
     }
+    const int first_game = parser.isSet("first-game") ? parser.value("first-game").toInt(&ok) : 1;
+    if (!ok || first_game < 1) {
+      throw InputError("--first-game: expected a whole number ≥ 1, got '" +
+                       parser.value("first-game").toStdString() + "'");
+    }
     const QStringList names =
         parser.isSet("scenario") ? parser.values("scenario") : QStringList{"all"};
     std::vector<Case> cases;
@@ -151,7 +160,7 @@ int evalReasoningCommand(const QStringList& arguments) {
     }
     const std::size_t scenario_count = cases.size();
     const sim::Scenario shell_game = sim::builtinScenario("shell-game");
-    for (int game = 1; game <= games; ++game) {
+    for (int game = first_game; game < first_game + games; ++game) {
       const int swaps = 3 + (game - 1) % 8;  // 3 … 10, each about equally often
       cases.push_back(
           {sim::withShuffleSwaps(shell_game, swaps), static_cast<std::uint64_t>(game), swaps});
@@ -203,7 +212,8 @@ int evalReasoningCommand(const QStringList& arguments) {
       reacquired_without += alone && alone->reacquired() ? 1 : 0;
       char row[512];
       std::snprintf(
-          row, sizeof row, "| %zu | %llu | %d | %s | %s | %s | %s |\n", i - scenario_count + 1,
+          row, sizeof row, "| %zu | %llu | %d | %s | %s | %s | %s |\n",
+          i - scenario_count + static_cast<std::size_t>(first_game),
           static_cast<unsigned long long>(*input.seed), input.swaps,
           spell && spell->believed ? (spell->believed->text() + " " +
                                       std::to_string(spell->believed->probability).substr(0, 4) +
