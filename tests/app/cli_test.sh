@@ -350,6 +350,7 @@ check "bad --query: named" contains "$work/err" "--query 'under(('"
   --json "$work/evalr.json" >"$work/evalr.out" 2>"$work/evalr.err"
 check "eval-reasoning exits 0" [ $? -eq 0 ]
 check "eval-reasoning prints the shell-game table" contains "$work/evalr.out" "| 1 | 1 | 3 |"
+check "eval-reasoning JSON matches its schema" validate eval-reasoning.schema.json "$work/evalr.json"
 check "eval-reasoning: the game answered right" "$python" -c "
 import json,sys; g=json.load(open('$work/evalr.json'))['shell_games']; sys.exit(0 if g['right_and_reacquired']==1 and g['reacquired_without_reasoning']==0 else 1)"
 
