@@ -24,9 +24,18 @@ hidden(A):t+1 <- observation(unseen(A)) ~= true, pos(A):t ~= _.
 % A hidden anchor that nothing moves stays where it was, a little less certain each frame.
 % occlusion.pl and shell-game.pl add what moves a hidden anchor, each with a clause of
 % moved_while_hidden/1, so the clauses for pos/1 exclude each other.
+% Unless something hides it, the belief is let go after a while (the object has left, say):
+% no pos/1, and the anchor is lost rather than tracked forever.
 pos(A):t+1 ~ gaussian(P, Cov) <-
-    hidden(A):t+1, \+ moved_while_hidden(A), pos(A):t ~= P, still_cov(Cov).
+    hidden(A):t+1, \+ moved_while_hidden(A), \+ forgotten(A), pos(A):t ~= P, still_cov(Cov).
 moved_while_hidden(_) := fail.
+hidden_by_something(_) := fail.
+forgotten(A) := \+ hidden_by_something(A), hidden_steps(A):t+1 ~= N, forget_after(Max), N > Max.
+
+% Frames in a row the anchor has been hidden.
+hidden_steps(A):t+1 ~ val(N) <-
+    hidden(A):t+1, ( hidden_steps(A):t ~= N0 -> N is N0 + 1 ; N = 1 ).
+forget_after(150).             % frames: 5 s at 30 Hz
 
 % Observation model: a reappearing anchor weighs each particle by how near the particle
 % believed it to be. Visible anchors give no weight (see pos/1 above).

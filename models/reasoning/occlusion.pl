@@ -12,6 +12,7 @@ occluder(A):t+1 ~ val(O) <- hidden(A):t+1, \+ vanished(A), occluder(A):t ~= O.
 contained(_) := fail.
 
 direct_occluder(A, O) := occluder(A):t+1 ~= O.
+hidden_by_something(A) := occluder(A):t+1 ~= _.
 
 % occluded_by(A, O): O hides A, directly or through what hides A's occluder.
 occluded_by(A, O):t+1 <- direct_occluder(A, O).

@@ -6,6 +6,7 @@
 container(A):t+1 ~ uniform(Cs) <- vanished(A), containers_near(A, Cs), Cs \= [].
 container(A):t+1 ~ val(C) <- hidden(A):t+1, \+ vanished(A), container(A):t ~= C.
 contained(A) := container(A):t+1 ~= _.
+hidden_by_something(A) := container(A):t+1 ~= _.
 direct_occluder(A, C) := container(A):t+1 ~= C.
 
 under(A, C):t+1 <- container(A):t+1 ~= C.

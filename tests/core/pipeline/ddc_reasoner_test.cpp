@@ -300,6 +300,27 @@ TEST(DdcReasonerTest, LabelsWithTheReasonerCompareTheBelief) {
   EXPECT_GT(with_reasoner, 0.95);              // believed under cup-b, where it reappears
 }
 
+// An object that vanishes with nothing near to hide it is tracked for 150 frames, then let go:
+// lost, not tracked forever.
+TEST(DdcReasonerTest, ABeliefNothingExplainsIsLetGo) {
+  PerceptSequence sequence;
+  sequence.source = "test:gone";
+  for (int i = 0; i < 170; ++i) {
+    PerceptFrame frame;
+    frame.time_s = i / 30.0;
+    if (i < 5) {
+      frame.percepts.push_back(block(0.0, 0.0, frame.time_s));
+      frame.percepts.back().id = "p0";
+    }
+    sequence.frames.push_back(std::move(frame));
+  }
+  const Played played = play(sequence, shippedReasoner(50));
+  EXPECT_EQ(anchorIn(*played.snapshots[100], "block-1")->state, anchoring::AnchorState::kTracked);
+  EXPECT_EQ(anchorIn(*played.snapshots[154], "block-1")->state, anchoring::AnchorState::kTracked);
+  EXPECT_EQ(anchorIn(*played.snapshots[156], "block-1")->state, anchoring::AnchorState::kLost);
+  EXPECT_EQ(anchorIn(*played.snapshots[169], "block-1")->state, anchoring::AnchorState::kLost);
+}
+
 TEST(DdcReasonerTest, TheSameSeedGivesTheSameBeliefs) {
   const Played first = play(shellGame(0.08), shippedReasoner(100));
   const Played second = play(shellGame(0.08), shippedReasoner(100));
