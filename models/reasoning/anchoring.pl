@@ -1,7 +1,7 @@
 % anchoring.pl: the temporary world model's base (models/README.md, "Reasoning models").
 % The paper's initial belief and observation model, for the anchors anchorlab feeds in.
 %
-% Evidence, each frame (core/pipeline/reasoning_coupling.cpp):
+% Evidence, each frame (core/anchorlab/pipeline/ddc_reasoner.cpp):
 %   observation(pos(A)) ~= [X, Y, Z]                         anchor A observed here (metres)
 %   observation(attributes(A)) ~= attributes(Class, Colour, [SX, SY, SZ])
 %   observation(unseen(A)) ~= true                           anchor A known, not observed
