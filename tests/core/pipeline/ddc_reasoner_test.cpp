@@ -16,6 +16,7 @@
 #include <anchorlab/pipeline/run_report.hpp>
 #include <anchorlab/pipeline/sequence_source.hpp>
 
+#include "../reasoning/prolog_test_support.hpp"
 #include "support/percept_factory.hpp"
 
 namespace anchorlab::pipeline {
@@ -26,13 +27,6 @@ using test::makePercept;
 
 const Eigen::Vector3d kCupSize(0.09, 0.09, 0.10);
 const Eigen::Vector3d kBlockSize(0.04, 0.04, 0.04);
-
-std::string writeModel(const std::string& name, const std::string& text) {
-  const fs::path path =
-      fs::temp_directory_path() / ("anchorlab_coupling_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 anchoring::Percept cup(const std::string& truth, double x, double y, double t) {
   anchoring::Percept percept = makePercept(truth, "cup", 0, {x, y, 0.05}, kCupSize, t);
@@ -147,9 +141,10 @@ TEST(DdcReasonerTest, ShippedModelsLoadByNameAndMatchTheFilesOnDisk) {
 }
 
 TEST(DdcReasonerTest, AnIncludedFileWithAnErrorIsNamed) {
-  const std::string inner = writeModel("inner.pl", "pos(A):t+1 ~ gaussian(P <- q.\n");
-  const std::string outer =
-      writeModel("outer.pl", ":- include('" + fs::path(inner).filename().string() + "').\n");
+  const std::string inner =
+      reasoning::test::writeTempFile("inner.pl", "pos(A):t+1 ~ gaussian(P <- q.\n");
+  const std::string outer = reasoning::test::writeTempFile(
+      "outer.pl", ":- include('" + fs::path(inner).filename().string() + "').\n");
   DdcReasoner::Params params;
   params.model = outer;
   try {
@@ -251,7 +246,7 @@ TEST(DdcReasonerTest, QueriesAnswerWithProbabilities) {
 
 // A model that raises at run time disables the reasoner with a warning; anchoring goes on.
 TEST(DdcReasonerTest, AModelErrorAtRunTimeDisablesTheReasonerVisibly) {
-  const std::string path = writeModel("broken.pl", R"(
+  const std::string path = reasoning::test::writeTempFile("broken.pl", R"(
 pos(A):t+1 ~ val(P) <- observation(pos(A)) ~= P.
 hidden(A):t+1 <- observation(unseen(A)) ~= true, X is foo + 1, X > 0.
 )");

@@ -5,23 +5,14 @@
 
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
+#include "prolog_test_support.hpp"
+
 namespace anchorlab::reasoning {
 namespace {
 
-double number(const std::string& goal, const std::string& variable) {
-  const std::vector<Bindings> rows = PrologEngine::instance().solutions(goal);
-  EXPECT_EQ(rows.size(), 1u) << goal;
-  for (const auto& [name, value] : rows.at(0)) {
-    if (name == variable) {
-      return std::stod(value);
-    }
-  }
-  ADD_FAILURE() << variable << " not bound by " << goal;
-  return NAN;
-}
-
 double density(const std::string& distribution, const std::string& value) {
-  return number("ddc_distributions:ddc_density(" + distribution + ", " + value + ", P)", "P");
+  return test::numberOf("ddc_distributions:ddc_density(" + distribution + ", " + value + ", P)",
+                        "P");
 }
 
 // Mean and variance of component `index` of 20000 draws, seeded.
@@ -32,7 +23,7 @@ std::pair<double, double> moments(const std::string& distribution, const std::st
       distribution + ", V), " + pick +
       "), Xs), sum_list(Xs, S), length(Xs, N), M is S / N, "
       "foldl([X, A0, A]>>(A is A0 + (X - M)**2), Xs, 0.0, Q), Var is Q / (N - 1)";
-  return {number(goal, "M"), number(goal, "Var")};
+  return {test::numberOf(goal, "M"), test::numberOf(goal, "Var")};
 }
 
 TEST(DdcDistributionsTest, DensitiesMatchTheirFormulas) {

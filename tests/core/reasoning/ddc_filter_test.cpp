@@ -1,37 +1,18 @@
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/reasoning/ddc_filter.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
+#include "prolog_test_support.hpp"
+
 namespace anchorlab::reasoning {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string writeModel(const std::string& name, const std::string& text) {
-  const fs::path path =
-      fs::temp_directory_path() / ("anchorlab_filter_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::string valueOf(const std::string& goal, const std::string& variable) {
-  const std::vector<Bindings> rows = PrologEngine::instance().solutions(goal);
-  EXPECT_EQ(rows.size(), 1u) << goal;
-  for (const auto& [name, value] : rows.at(0)) {
-    if (name == variable) {
-      return value;
-    }
-  }
-  ADD_FAILURE() << variable << " not bound by " << goal;
-  return "";
-}
 
 // Weighted mean and variance of x over the particles.
 std::pair<double, double> beliefOfX(const std::string& model) {
@@ -39,18 +20,18 @@ std::pair<double, double> beliefOfX(const std::string& model) {
       "ddc_filter:ddc_query(" + model +
       ", x ~= _, A), foldl([(_ ~= X)-W, S0, S]>>(S is S0 + X * W), A, 0.0, M), "
       "foldl([(_ ~= X)-W, S0, S]>>(S is S0 + (X - M)**2 * W), A, 0.0, V)";
-  return {std::stod(valueOf(goal, "M")), std::stod(valueOf(goal, "V"))};
+  return {std::stod(test::bindingOf(goal, "M")), std::stod(test::bindingOf(goal, "V"))};
 }
 
 // A random walk observed with noise: the particle filter's belief must match the Kalman
 // filter's, which is exact for this model.
 TEST(DdcFilterTest, ARandomWalkMatchesTheKalmanFilter) {
-  const std::string path = writeModel("walk.pl", R"(x:t+1 ~ gaussian(X, 0.1) <- x:t ~= X.
+  const std::string path = test::writeTempFile("walk.pl", R"(x:t+1 ~ gaussian(X, 0.1) <- x:t ~= X.
 x:t+1 ~ gaussian(0, 1) <- \+ x:t ~= _.
 observation(x):t+1 ~ gaussian(X, 0.5) <- x:t+1 ~= X.
 )");
   PrologEngine& prolog = PrologEngine::instance();
-  EXPECT_EQ(valueOf("ddc_model:ddc_load_model('" + path + "', walk, P)", "P"), "[]");
+  EXPECT_EQ(test::bindingOf("ddc_model:ddc_load_model('" + path + "', walk, P)", "P"), "[]");
   prolog.solutions("ddc_filter:ddc_init(walk, 5000, 1)");
   prolog.solutions("ddc_filter:ddc_step(walk, [observation(x) ~= 1.0], [])");
   // Prior N(0, 1), observation 1.0 with variance 0.5: posterior N(2/3, 1/3).
@@ -75,7 +56,7 @@ observation(x):t+1 ~ gaussian(X, 0.5) <- x:t+1 ~= X.
 // A relation the shipped models never use, with its own transition: the engine is not a
 // pattern match of the shipped rules.
 TEST(DdcFilterTest, ARelationOfItsOwnIsTrackedWithItsProbability) {
-  const std::string path = writeModel("stack.pl", R"(box(a).
+  const std::string path = test::writeTempFile("stack.pl", R"(box(a).
 box(b).
 on_top_of(X, Y):t+1 ~ finite([0.9:true, 0.1:false]) <- on_top_of(X, Y):t ~= true.
 on_top_of(a, b):t+1 ~ finite([0.5:true, 0.5:false]) <- \+ on_top_of(a, b):t ~= _.
@@ -83,11 +64,11 @@ observation(seen_on(X, Y)):t+1 ~ finite([0.8:yes, 0.2:no]) <- on_top_of(X, Y):t+
 observation(seen_on(X, Y)):t+1 ~ finite([0.3:yes, 0.7:no]) <- on_top_of(X, Y):t+1 ~= false.
 )");
   PrologEngine& prolog = PrologEngine::instance();
-  EXPECT_EQ(valueOf("ddc_model:ddc_load_model('" + path + "', stack, P)", "P"), "[]");
+  EXPECT_EQ(test::bindingOf("ddc_model:ddc_load_model('" + path + "', stack, P)", "P"), "[]");
   prolog.solutions("ddc_filter:ddc_init(stack, 4000, 3)");
   prolog.solutions("ddc_filter:ddc_step(stack, [observation(seen_on(a, b)) ~= yes], [])");
   // P(on | yes) = 0.5·0.8 / (0.5·0.8 + 0.5·0.3) = 0.727.
-  const std::string answer = valueOf(
+  const std::string answer = test::bindingOf(
       "ddc_filter:ddc_query(stack, on_top_of(a, b) ~= true, A), "
       "(A = [_-P] -> true ; P = 0)",
       "P");
@@ -102,7 +83,7 @@ namespace anchorlab::reasoning {
 namespace {
 
 TEST(DdcFilterClassTest, StepsAndQueriesThroughTheCppInterface) {
-  const std::string path = writeModel("class.pl", R"(container(cup_a).
+  const std::string path = test::writeTempFile("class.pl", R"(container(cup_a).
 container(cup_b).
 under(block, C):t+1 ~ val(true) <- under(block, C):t ~= true.
 hider:t+1 ~ uniform([cup_a, cup_b]) <- \+ hider:t ~= _.
@@ -133,7 +114,7 @@ observation(lifted(C)):t+1 ~ finite([0.05:empty, 0.95:block]) <- hider:t+1 ~= C.
 // branch it picks runs.
 TEST(DdcFilterClassTest, IfThenElseConditionsReadRandomVariables) {
   const std::string path =
-      writeModel("ite.pl", R"(coin:t+1 ~ finite([0.3:heads, 0.7:tails]) <- true.
+      test::writeTempFile("ite.pl", R"(coin:t+1 ~ finite([0.3:heads, 0.7:tails]) <- true.
 bet:t+1 ~ val(W) <- ( coin:t+1 ~= heads -> W = won ; W = lost ).
 half:t+1 <- ( coin:t+1 ~= heads -> true ).
 )");
@@ -156,7 +137,7 @@ half:t+1 <- ( coin:t+1 ~= heads -> true ).
 // kind(b)), a cut in a plain goal stays local to it, and disjunctions, negations and
 // findall_forward/3 read random variables as before.
 TEST(DdcFilterClassTest, CompiledBodiesKeepTheInterpretersMeaning) {
-  const std::string path = writeModel("compiled.pl", R"(item(a).
+  const std::string path = test::writeTempFile("compiled.pl", R"(item(a).
 item(b).
 item(c).
 kind(a) := true.
@@ -199,11 +180,11 @@ TEST(DdcFilterTest, AssocRangeMatchesGenAssoc) {
       "findall(P, ( member(P, Patterns), findall(P-V, gen_assoc(P, A, V), L1), "
       "findall(P-V, ddc_filter:assoc_range(P, A, V), L2), L1 \\== L2 ), Bad), "
       "length(Bad, N)";
-  EXPECT_EQ(valueOf(goal, "N"), "0");
+  EXPECT_EQ(test::bindingOf(goal, "N"), "0");
 }
 
 TEST(DdcFilterClassTest, AModelThatDoesNotLoadIsAnInputErrorWithItsLine) {
-  const std::string path = writeModel("broken.pl", "a ~ val(1).\nb ~ poisson(2).\n");
+  const std::string path = test::writeTempFile("broken.pl", "a ~ val(1).\nb ~ poisson(2).\n");
   try {
     DdcFilter filter(path, {});
     FAIL() << "a broken model loaded";
@@ -217,7 +198,8 @@ TEST(DdcFilterClassTest, AModelThatDoesNotLoadIsAnInputErrorWithItsLine) {
 }
 
 TEST(DdcFilterClassTest, AnErrorInsideTheModelAtRunTimeIsAMessage) {
-  const std::string path = writeModel("raises.pl", "x:t+1 ~ gaussian(M, 1) <- M is 1 / 0.\n");
+  const std::string path =
+      test::writeTempFile("raises.pl", "x:t+1 ~ gaussian(M, 1) <- M is 1 / 0.\n");
   DdcFilter filter(path, {100, 1, 0.5});
   EXPECT_THROW(filter.step({}), std::runtime_error);
   fs::remove(path);

@@ -6,20 +6,10 @@
 
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
+#include "prolog_test_support.hpp"
+
 namespace anchorlab::reasoning {
 namespace {
-
-double number(const std::string& goal, const std::string& variable) {
-  const std::vector<Bindings> rows = PrologEngine::instance().solutions(goal);
-  EXPECT_EQ(rows.size(), 1u) << goal;
-  for (const auto& [name, value] : rows.at(0)) {
-    if (name == variable) {
-      return std::stod(value);
-    }
-  }
-  ADD_FAILURE() << variable << " not bound by " << goal;
-  return NAN;
-}
 
 bool succeeds(const std::string& goal) {
   return !PrologEngine::instance().solutions(goal).empty();
@@ -43,15 +33,15 @@ TEST(DdcForeignTest, TheDensityIsTheClosedForm) {
     }
   }
   const double expected = std::exp(-quad / 2) / (std::pow(2 * M_PI, 1.5) * std::sqrt(det));
-  EXPECT_NEAR(
-      number(std::string("ddc_foreign:ddc_mvn_density([0.5, 0, 1], ") + kCov + ", [1, -1, 2], P)",
-             "P"),
-      expected, 1e-12);
+  EXPECT_NEAR(test::numberOf(std::string("ddc_foreign:ddc_mvn_density([0.5, 0, 1], ") + kCov +
+                                 ", [1, -1, 2], P)",
+                             "P"),
+              expected, 1e-12);
   // Through ddc_density/3, which uses it; again from the cached factor.
   for (int i = 0; i < 2; ++i) {
-    EXPECT_NEAR(number(std::string("ddc_distributions:ddc_density(gaussian([0.5, 0, 1], ") + kCov +
-                           "), [1, -1, 2], P)",
-                       "P"),
+    EXPECT_NEAR(test::numberOf(std::string("ddc_distributions:ddc_density(gaussian([0.5, 0, 1], ") +
+                                   kCov + "), [1, -1, 2], P)",
+                               "P"),
                 expected, 1e-12);
   }
 }
@@ -68,12 +58,12 @@ TEST(DdcForeignTest, SamplesHaveTheMeanAndCovariance) {
       "foldl([[A, B, C], [Q0, R0, S0], [Q, R, S]]>>(Q is Q0 + (A - MA) * (B - MB), "
       "R is R0 + (A - MA) * (C - MC), S is S0 + (B - MB) ** 2), Vs, [0, 0, 0], [QAB, QAC, QBB]), "
       "CAB is QAB / (N - 1), CAC is QAC / (N - 1), CBB is QBB / (N - 1)";
-  EXPECT_NEAR(number(goal, "MA"), 1.0, 0.03);
-  EXPECT_NEAR(number(goal, "MB"), -2.0, 0.03);
-  EXPECT_NEAR(number(goal, "MC"), 0.5, 0.02);
-  EXPECT_NEAR(number(goal, "CAB"), 2.0, 0.08);
-  EXPECT_NEAR(number(goal, "CAC"), 0.6, 0.05);
-  EXPECT_NEAR(number(goal, "CBB"), 2.0, 0.08);
+  EXPECT_NEAR(test::numberOf(goal, "MA"), 1.0, 0.03);
+  EXPECT_NEAR(test::numberOf(goal, "MB"), -2.0, 0.03);
+  EXPECT_NEAR(test::numberOf(goal, "MC"), 0.5, 0.02);
+  EXPECT_NEAR(test::numberOf(goal, "CAB"), 2.0, 0.08);
+  EXPECT_NEAR(test::numberOf(goal, "CAC"), 0.6, 0.05);
+  EXPECT_NEAR(test::numberOf(goal, "CBB"), 2.0, 0.08);
 }
 
 TEST(DdcForeignTest, ASeedRepeatsTheDraws) {

@@ -1,22 +1,15 @@
 #include <filesystem>
-#include <fstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <anchorlab/reasoning/prolog_engine.hpp>
+
+#include "prolog_test_support.hpp"
 
 namespace anchorlab::reasoning {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string writeModel(const std::string& name, const std::string& text) {
-  const fs::path path =
-      fs::temp_directory_path() / ("anchorlab_ddc_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 // The problems ddc_load_model/3 reports for `path`, as Prolog list text.
 std::string problemsOf(const std::string& path, const std::string& model) {
@@ -31,7 +24,7 @@ std::size_t count(const std::string& goal) {
 }
 
 TEST(DdcModelTest, ReadsEveryKindOfClauseOfTheDcpfLanguage) {
-  const std::string path = writeModel("kinds.pl", R"(:- use_module('../dcpf.pl').
+  const std::string path = test::writeTempFile("kinds.pl", R"(:- use_module('../dcpf.pl').
 builtin(close_to(_, _)).
 close_to(A, B) :- abs(A - B) < 0.1.
 container(cup_a).
@@ -60,7 +53,7 @@ under(B, C):t+1 <- under(B, C):t ~= true, findall_forward(X, container(X), L), L
 }
 
 TEST(DdcModelTest, ErrorsNameTheFileAndLineAndTheRestStillLoads) {
-  const std::string path = writeModel("errors.pl", R"(pos(O):t+1 ~ weird(3) <- true.
+  const std::string path = test::writeTempFile("errors.pl", R"(pos(O):t+1 ~ weird(3) <- true.
 broken(:- .
 fine ~ val(1).
 late(X):t ~ val(1) <- true.
@@ -80,8 +73,8 @@ TEST(DdcModelTest, AMissingFileIsOneProblemAndReloadingReplacesTheModel) {
   EXPECT_NE(
       problemsOf("/no/such/model.pl", "missing").find("/no/such/model.pl: no such model file"),
       std::string::npos);
-  const std::string first = writeModel("first.pl", "a ~ val(1).\nb ~ val(2).\n");
-  const std::string second = writeModel("second.pl", "c ~ val(3).\n");
+  const std::string first = test::writeTempFile("first.pl", "a ~ val(1).\nb ~ val(2).\n");
+  const std::string second = test::writeTempFile("second.pl", "c ~ val(3).\n");
   EXPECT_EQ(problemsOf(first, "reloaded"), "[]");
   EXPECT_EQ(count("ddc_model:ddc_clause(reloaded, _, _, _, _, _)"), 2u);
   EXPECT_EQ(problemsOf(second, "reloaded"), "[]");

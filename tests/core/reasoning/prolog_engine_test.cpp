@@ -1,24 +1,17 @@
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
+
+#include "prolog_test_support.hpp"
 
 namespace anchorlab::reasoning {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path path =
-      fs::temp_directory_path() / ("anchorlab_prolog_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 TEST(PrologEngineTest, AnswersEveryBindingOfAGoal) {
   PrologEngine& prolog = PrologEngine::instance();
@@ -32,9 +25,9 @@ TEST(PrologEngineTest, AnswersEveryBindingOfAGoal) {
 }
 
 TEST(PrologEngineTest, ConsultsAFileAndQueriesIt) {
-  const std::string path = writeFile("model.pl",
-                                     "under(block, 'cup-b').\nunder(ball, 'cup-a').\n"
-                                     "hidden(X) :- under(X, _).\n");
+  const std::string path = test::writeTempFile("model.pl",
+                                               "under(block, 'cup-b').\nunder(ball, 'cup-a').\n"
+                                               "hidden(X) :- under(X, _).\n");
   PrologEngine& prolog = PrologEngine::instance();
   prolog.consult(path);
   const std::vector<Bindings> rows = prolog.solutions("hidden(X), under(X, C)");
@@ -44,7 +37,7 @@ TEST(PrologEngineTest, ConsultsAFileAndQueriesIt) {
 }
 
 TEST(PrologEngineTest, ASyntaxErrorNamesTheFileAndLine) {
-  const std::string path = writeFile("broken.pl", "ok(1).\nbad(X :- .\nok(2).\n");
+  const std::string path = test::writeTempFile("broken.pl", "ok(1).\nbad(X :- .\nok(2).\n");
   try {
     PrologEngine::instance().consult(path);
     FAIL() << "a broken file loaded";
