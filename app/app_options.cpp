@@ -95,6 +95,25 @@ void addCommonOptions(QCommandLineParser& parser) {
                     "MODEL|default|rule"});
 }
 
+std::string perceptionChoice(const QCommandLineParser& parser) {
+  const std::string perception =
+      parser.isSet("perception") ? parser.value("perception").toStdString() : "pcl";
+  if (perception != "pcl" && perception != "oracle") {
+    throw InputError("--perception: expected pcl or oracle, got '" + perception + "'");
+  }
+  return perception;
+}
+
+std::unique_ptr<pipeline::PerceptSource> scenarioSource(
+    sim::Scenario scenario, std::optional<std::uint64_t> seed, const config::StageParams& params,
+    std::shared_ptr<const perception::PerceptionPipeline> perception) {
+  if (!perception) {
+    return std::make_unique<pipeline::ScenarioSource>(std::move(scenario), seed, params.oracle);
+  }
+  return perceivingSource(std::make_unique<sim::ScenarioFrameSource>(std::move(scenario), seed),
+                          std::move(perception));
+}
+
 CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
   CommonInputs inputs;
   const config::Config config = configFrom(parser);
@@ -108,11 +127,7 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
   if (inputs_given > 1) {
     throw InputError("give one of --percepts, --scenario and --sequence");
   }
-  const std::string perception =
-      parser.isSet("perception") ? parser.value("perception").toStdString() : "pcl";
-  if (perception != "pcl" && perception != "oracle") {
-    throw InputError("--perception: expected pcl or oracle, got '" + perception + "'");
-  }
+  const std::string perception = perceptionChoice(parser);
   if (parser.isSet("perception") && (parser.isSet("percepts") || parser.isSet("sequence")) &&
       perception == "oracle") {
     throw InputError("--perception oracle needs a scenario: only the simulator knows the truth");
@@ -145,14 +160,9 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     // The simulator is the default input: the shell game, the paper's showcase.
     const std::string scenario =
         parser.isSet("scenario") ? parser.value("scenario").toStdString() : kDefaultScenario;
-    if (perception == "oracle") {
-      inputs.source = std::make_unique<pipeline::ScenarioSource>(sim::resolveScenario(scenario),
-                                                                 seed, inputs.params.oracle);
-    } else {
-      inputs.source = perceivingSource(
-          std::make_unique<sim::ScenarioFrameSource>(sim::resolveScenario(scenario), seed),
-          makePerception(inputs.params));
-    }
+    const bool oracle = perception == "oracle";
+    inputs.source = scenarioSource(sim::resolveScenario(scenario), seed, inputs.params,
+                                   oracle ? nullptr : makePerception(inputs.params));
   }
   inputs.matcher =
       pipeline::chooseMatcher(parser.isSet("matcher") ? parser.value("matcher").toStdString()

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include <anchorlab/anchoring/matcher.hpp>
 #include <anchorlab/config/stage_params.hpp>
+#include <anchorlab/perception/perception_pipeline.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
 #include <anchorlab/sim/scenario.hpp>
 
@@ -40,6 +42,15 @@ std::vector<sim::Scenario> scenariosFrom(const QStringList& values);
 /// Adds --config, --scenario, --seed, --percepts, --sequence, --perception and --matcher to
 /// `parser`.
 void addCommonOptions(QCommandLineParser& parser);
+
+/// --perception: "pcl" (the default) or "oracle". Throws InputError for anything else.
+std::string perceptionChoice(const QCommandLineParser& parser);
+
+/// `scenario` as percepts: rendered and perceived by `perception`, or, when `perception` is
+/// null, the oracle's true masks (params.oracle).
+std::unique_ptr<pipeline::PerceptSource> scenarioSource(
+    sim::Scenario scenario, std::optional<std::uint64_t> seed, const config::StageParams& params,
+    std::shared_ptr<const perception::PerceptionPipeline> perception);
 
 /// Loads the configuration, the input (a --percepts file, a --sequence directory, else a
 /// --scenario rendered by the simulator, by default the shell game, perceived by PCL or the

@@ -14,9 +14,7 @@
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/pipeline/run_report.hpp>
-#include <anchorlab/pipeline/scenario_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
-#include <anchorlab/sim/scenario_frame_source.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
 #include "app_options.hpp"
@@ -34,18 +32,14 @@ struct Case {
   int swaps = 0;  // shell games only
 };
 
-// One input, with or without the reasoner.
-pipeline::RunSummary play(const Case& input, bool oracle, const config::StageParams& params,
+// One input, with or without the reasoner; perceived by `perception`, or with the oracle's
+// true masks when it is null.
+pipeline::RunSummary play(const Case& input, const config::StageParams& params,
                           const std::shared_ptr<const anchoring::Matcher>& matcher,
+                          const std::shared_ptr<const perception::PerceptionPipeline>& perception,
                           std::shared_ptr<pipeline::Reasoner> reasoner) {
-  std::unique_ptr<pipeline::PerceptSource> source;
-  if (oracle) {
-    source = std::make_unique<pipeline::ScenarioSource>(input.scenario, input.seed, params.oracle);
-  } else {
-    source =
-        perceivingSource(std::make_unique<sim::ScenarioFrameSource>(input.scenario, input.seed),
-                         makePerception(params));
-  }
+  const std::unique_ptr<pipeline::PerceptSource> source =
+      scenarioSource(input.scenario, input.seed, params, perception);
   anchoring::AnchoringSystem system(params.anchoring, matcher);
   pipeline::ReplayRunner runner(*source, system);
   runner.setReasoner(std::move(reasoner));
@@ -68,6 +62,17 @@ const pipeline::HiddenSpell* firstReveal(const pipeline::RunSummary& summary) {
     }
   }
   return nullptr;
+}
+
+// "under(block-1, cup-3) 1.00 (truth: cup-3)", or "nothing" without a belief.
+std::string believedText(const pipeline::HiddenSpell* spell) {
+  if (!spell || !spell->believed) {
+    return "nothing";
+  }
+  char text[256];
+  std::snprintf(text, sizeof text, "%s %.2f (truth: %s)", spell->believed->text().c_str(),
+                spell->believed->probability, spell->holder_anchor.c_str());
+  return text;
 }
 
 json summaryJson(const pipeline::RunSummary& s) {
@@ -134,11 +139,7 @@ int evalReasoningCommand(const QStringList& arguments) {
       throw InputError("--no-reasoning: eval-reasoning plays every input both ways");
     }
     const config::StageParams params = config::readStageParams(configFrom(parser));
-    const std::string perception =
-        parser.isSet("perception") ? parser.value("perception").toStdString() : "pcl";
-    if (perception != "pcl" && perception != "oracle") {
-      throw InputError("--perception: expected pcl or oracle, got '" + perception + "'");
-    }
+    const std::string perception_kind = perceptionChoice(parser);
     bool ok = true;
     const int games = parser.isSet("games") ? parser.value("games").toInt(&ok) : 20;
     if (!ok || games < 0) {
@@ -168,6 +169,9 @@ int evalReasoningCommand(const QStringList& arguments) {
     const std::shared_ptr<const anchoring::Matcher> matcher = pipeline::chooseMatcher(
         parser.isSet("matcher") ? parser.value("matcher").toStdString() : params.matcher_choice,
         params.rule_matcher);
+    // One pipeline for every input: loading the classifier once, not twice per input.
+    const std::shared_ptr<const perception::PerceptionPipeline> perception_pipeline =
+        perception_kind == "pcl" ? makePerception(params) : nullptr;
     std::string description;
     json results = json::array();
     std::string scenario_table =
@@ -189,9 +193,9 @@ int evalReasoningCommand(const QStringList& arguments) {
       }
       description = reasoner->description();
       const pipeline::RunSummary with =
-          play(input, perception == "oracle", params, matcher, std::move(reasoner));
+          play(input, params, matcher, perception_pipeline, std::move(reasoner));
       const pipeline::RunSummary without =
-          play(input, perception == "oracle", params, matcher, nullptr);
+          play(input, params, matcher, perception_pipeline, nullptr);
       const json with_json = summaryJson(with);
       const json without_json = summaryJson(without);
       results.push_back({{"scenario", input.scenario.name},
@@ -211,21 +215,16 @@ int evalReasoningCommand(const QStringList& arguments) {
       reacquired_with += spell && spell->reacquired() ? 1 : 0;
       reacquired_without += alone && alone->reacquired() ? 1 : 0;
       char row[512];
-      std::snprintf(
-          row, sizeof row, "| %zu | %llu | %d | %s | %s | %s | %s |\n",
-          i - scenario_count + static_cast<std::size_t>(first_game),
-          static_cast<unsigned long long>(*input.seed), input.swaps,
-          spell && spell->believed ? (spell->believed->text() + " " +
-                                      std::to_string(spell->believed->probability).substr(0, 4) +
-                                      " (truth: " + spell->holder_anchor + ")")
-                                         .c_str()
-                                   : "nothing",
-          spell && spell->rightHolder() ? "yes" : "no", spell && spell->reacquired() ? "yes" : "no",
-          alone && alone->reacquired() ? "yes" : "no");
+      std::snprintf(row, sizeof row, "| %llu | %llu | %d | %s | %s | %s | %s |\n",
+                    static_cast<unsigned long long>(*input.seed),  // game g has seed g
+                    static_cast<unsigned long long>(*input.seed), input.swaps,
+                    believedText(spell).c_str(), spell && spell->rightHolder() ? "yes" : "no",
+                    spell && spell->reacquired() ? "yes" : "no",
+                    alone && alone->reacquired() ? "yes" : "no");
       game_table += row;
     }
     std::printf("reasoner: %s\nmatcher: %s\nperception: %s\n\n", description.c_str(),
-                matcher->description().c_str(), perception.c_str());
+                matcher->description().c_str(), perception_kind.c_str());
     if (scenario_count > 0) {
       std::printf("%s\n", scenario_table.c_str());
     }
@@ -239,7 +238,7 @@ int evalReasoningCommand(const QStringList& arguments) {
     if (parser.isSet("json")) {
       const json document = {{"reasoner", description},
                              {"matcher", matcher->description()},
-                             {"perception", perception},
+                             {"perception", perception_kind},
                              {"results", results},
                              {"shell_games",
                               {{"games", games},

@@ -6,7 +6,7 @@
 container(A):t+1 ~ uniform(Cs) <- vanished(A), containers_near(A, Cs), Cs \= [].
 container(A):t+1 ~ val(C) <- hidden(A):t+1, \+ vanished(A), container(A):t ~= C.
 contained(A) := container(A):t+1 ~= _.
-hidden_by_something(A) := container(A):t+1 ~= _.
+hidden_by_something(A) := contained(A).
 direct_occluder(A, C) := container(A):t+1 ~= C.
 
 under(A, C):t+1 <- container(A):t+1 ~= C.
@@ -15,7 +15,7 @@ under(A, C):t+1 <- container(A):t+1 ~= C.
 pos(A):t+1 ~ gaussian([X, Y, Z], Cov) <-
     hidden(A):t+1, container(A):t+1 ~= C, pos(C):t+1 ~= [X, Y, _], pos(A):t ~= [_, _, Z],
     carried_cov(Cov).
-moved_while_hidden(A) := container(A):t+1 ~= _.
+moved_while_hidden(A) := contained(A).
 
 % Observation model: the container lifted clear of the object and the object still unseen.
 observation(unseen(A)):t+1 ~ finite([0.05:true, 0.95:false]) <-

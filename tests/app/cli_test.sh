@@ -344,7 +344,8 @@ for bad in "--particles 0" "--no-reasoning --particles 10" "--no-reasoning --que
   check "run $bad: one line" one_line "$work/err"
 done
 "$anchorlab" run --scenario simple-occlusion --particles 20 --query 'under((' --report "$work/badq.json" >"$work/out" 2>"$work/err"
-check "bad --query: exit 1, report kept" [ $? -eq 1 ] && [ -e "$work/badq.json" ]
+check "bad --query: exit 1" [ $? -eq 1 ]
+check "bad --query: report kept" [ -e "$work/badq.json" ]
 check "bad --query: named" contains "$work/err" "--query 'under(('"
 "$anchorlab" eval-reasoning --scenario none --games 1 --perception oracle --particles 30 \
   --json "$work/evalr.json" >"$work/evalr.out" 2>"$work/evalr.err"

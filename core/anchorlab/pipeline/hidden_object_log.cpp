@@ -39,11 +39,13 @@ void HiddenObjectLog::addFrame(const Snapshot& snapshot) {
       spell->second.hidden_s = snapshot.time_s;
     }
     spell->second.holder = holder;
-    const auto holder_seen = anchor_of_truth.find(holder);
-    spell->second.holder_anchor = holder_seen != anchor_of_truth.end() ? holder_seen->second
-                                  : last_anchor_of_truth_.count(holder) != 0
-                                      ? last_anchor_of_truth_.at(holder)
-                                      : std::string();
+    // The holder's anchor now, else when it was last seen.
+    if (const auto seen = anchor_of_truth.find(holder); seen != anchor_of_truth.end()) {
+      spell->second.holder_anchor = seen->second;
+    } else if (const auto last_holder = last_anchor_of_truth_.find(holder);
+               last_holder != last_anchor_of_truth_.end()) {
+      spell->second.holder_anchor = last_holder->second;
+    }
     spell->second.believed.reset();
     for (const AnchorSummary& anchor : snapshot.anchors) {
       if (anchor.id == spell->second.anchor && anchor.belief &&

@@ -141,7 +141,6 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
                      {"anchors", std::move(anchors)}});
   ++summary_.frames;
   summary_.anchors = snapshot.anchors.size();
-  summary_.hidden_spells = hidden_.spells();
   summary_.fragmented_objects = 0;
   summary_.consistent_percepts = 0;
   for (const auto& [object, counts] : anchor_counts_of_truth_) {
@@ -152,6 +151,12 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
     }
     summary_.consistent_percepts += most;
   }
+}
+
+RunSummary RunReportBuilder::summary() const {
+  RunSummary summary = summary_;
+  summary.hidden_spells = hidden_.spells();
+  return summary;
 }
 
 json RunReportBuilder::report() const {
@@ -168,7 +173,7 @@ json RunReportBuilder::report() const {
                   {"not_reacquired_after_unseen", summary_.not_reacquired_after_unseen},
                   {"spurious_acquisitions", summary_.spurious_acquisitions},
                   {"tracks", summary_.tracks},
-                  {"hidden", hiddenSpellsJson(summary_.hidden_spells)}};
+                  {"hidden", hiddenSpellsJson(hidden_.spells())}};
   return {{"schema", "anchorlab-run-report"},
           {"version", 1},
           {"anchorlab_version", versionString()},

@@ -47,7 +47,7 @@ class RunReportBuilder {
 
   void addFrame(const Snapshot& snapshot);
   /// The summary of the frames added so far.
-  const RunSummary& summary() const { return summary_; }
+  RunSummary summary() const;
   /// The finished report.
   nlohmann::json report() const;
   /// The report's "queries" (`anchorlab run --query`): goal, time and answers each.
