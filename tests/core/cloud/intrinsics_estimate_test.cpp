@@ -56,9 +56,7 @@ TEST(IntrinsicsEstimate, TooFewPointsGiveNoEstimate) {
 // PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
 // copied into tests/data.
 TEST_F(SequenceTest, RealKinectFramePlaysWithPlausibleIntrinsics) {
-  const test::fs::path real = test::realKinectFrame();
-  ASSERT_TRUE(test::fs::exists(real)) << real;
-  test::fs::copy_file(real, root_ / real.filename());
+  ASSERT_NO_FATAL_FAILURE(copyRealKinectFrame());
   PcdSequenceSource source(root_.string(), {});
   sensing::RgbdFrame frame;
   ASSERT_TRUE(source.next(frame));

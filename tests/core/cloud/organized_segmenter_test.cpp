@@ -222,9 +222,7 @@ TEST(OrganizedSegmenterTest, UnorganizedAndMismatchedFramesAreRejectedWithAClear
 using RealFrameTest = test::SequenceTest;
 
 TEST_F(RealFrameTest, FindsTheFloorAndTheThreeStandingObjectsOfARealKinectFrame) {
-  const test::fs::path real = test::realKinectFrame();
-  ASSERT_TRUE(test::fs::exists(real)) << real;
-  test::fs::copy_file(real, root_ / real.filename());
+  ASSERT_NO_FATAL_FAILURE(copyRealKinectFrame());
   PcdSequenceSource source(root_.string(), {});
   sensing::RgbdFrame frame;
   ASSERT_TRUE(source.next(frame));

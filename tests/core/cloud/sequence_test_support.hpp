@@ -17,6 +17,12 @@ namespace anchorlab::cloud::test {
 
 namespace fs = std::filesystem;
 
+/// PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
+/// a real organized Kinect v1 frame, copied into tests/data (tests/data/README.md).
+inline fs::path realKinectFrame() {
+  return fs::path(ANCHORLAB_SOURCE_DIR) / "tests/data/pcl/milk_cartoon_all_small_clorox.pcd";
+}
+
 /// A fresh directory per test, removed afterwards.
 class SequenceTest : public ::testing::Test {
  protected:
@@ -29,15 +35,16 @@ class SequenceTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
   std::string path(const std::string& name) const { return (root_ / name).string(); }
+  /// Copies realKinectFrame() into the directory, which then plays as a PCD sequence; use
+  /// inside ASSERT_NO_FATAL_FAILURE.
+  void copyRealKinectFrame() const {
+    const fs::path real = realKinectFrame();
+    ASSERT_TRUE(fs::exists(real)) << real;
+    fs::copy_file(real, root_ / real.filename());
+  }
 
   fs::path root_;
 };
-
-/// PCL's milk_cartoon_all_small_clorox.pcd (BSD-3-Clause, © Willow Garage / Open Perception),
-/// a real organized Kinect v1 frame, copied into tests/data (tests/data/README.md).
-inline fs::path realKinectFrame() {
-  return fs::path(ANCHORLAB_SOURCE_DIR) / "tests/data/pcl/milk_cartoon_all_small_clorox.pcd";
-}
 
 /// The first `count` frames of the shell game, rendered with noise by the `preset` camera.
 inline std::vector<sensing::RgbdFrame> shellGameFrames(std::size_t count,
