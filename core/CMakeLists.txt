@@ -107,6 +107,7 @@ add_library(anchorlab_core STATIC
   anchorlab/classification/classifier_choice.cpp
   anchorlab/pipeline/percept_sequence.cpp
   anchorlab/pipeline/builtin_sequence.cpp
+  anchorlab/pipeline/frame_view.cpp
   anchorlab/pipeline/snapshot.cpp
   anchorlab/pipeline/replay_runner.cpp
   anchorlab/pipeline/sequence_source.cpp

@@ -3,6 +3,8 @@
 
 add_library(anchorlab_ui STATIC
   anchorlab/ui/snapshot_types.cpp
+  anchorlab/ui/anchor_palette.cpp
+  anchorlab/ui/anchor_trails.cpp
   anchorlab/ui/replay_controller.cpp
   anchorlab/ui/anchor_table_model.cpp
   anchorlab/ui/event_log_model.cpp

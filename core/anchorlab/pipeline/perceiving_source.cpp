@@ -1,6 +1,8 @@
+#include <chrono>
 #include <cstdio>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/stopwatch.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 
 namespace anchorlab::pipeline {
@@ -15,7 +17,9 @@ PerceivingSource::PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
 
 bool PerceivingSource::next(PerceptFrame& frame) {
   sensing::RgbdFrame rgbd;
+  const auto start = std::chrono::steady_clock::now();
   const bool more = frames_->next(rgbd);
+  const double source_ms = msSince(start);
   std::vector<std::string> warnings = frames_->warnings();
   if (more) {
     perception::PerceptionResult result;
@@ -30,6 +34,17 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     frame.time_s = rgbd.time_s;
     frame.percepts = result.percepts;
     frame.truth_holders = rgbd.truth.holders;
+    frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
+    frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
+    frame.view.reset();
+    if (frame_views_) {
+      auto view = std::make_shared<FrameView>(makeFrameView(rgbd));
+      for (std::size_t i = 0; i < result.percepts.size(); ++i) {
+        addOutline(*view, result.percepts[i].id,
+                   i < result.segments.size() ? result.segments[i].mask : cv::Mat());
+      }
+      frame.view = std::move(view);
+    }
     last_frame_ = std::move(rgbd);
     last_result_ = std::move(result);
   }

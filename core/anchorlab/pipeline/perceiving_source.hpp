@@ -32,6 +32,7 @@ class PerceivingSource : public PerceptSource {
   /// empty percept list and a warning, and the stream goes on.
   bool next(PerceptFrame& frame) override;
   void rewind() override { frames_->rewind(); }
+  void setFrameViews(bool on) override { frame_views_ = on; }
 
   /// The frame and what perception made of it at the last next(); null before the first.
   const sensing::RgbdFrame* lastFrame() const { return last_frame_ ? &*last_frame_ : nullptr; }
@@ -46,6 +47,7 @@ class PerceivingSource : public PerceptSource {
   std::optional<sensing::RgbdFrame> last_frame_;
   std::optional<perception::PerceptionResult> last_result_;
   WarningSink sink_;
+  bool frame_views_ = false;
 };
 
 }  // namespace anchorlab::pipeline

@@ -2,10 +2,12 @@
 
 #include <istream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <anchorlab/anchoring/percept.hpp>
+#include <anchorlab/pipeline/frame_view.hpp>
 
 namespace anchorlab::pipeline {
 
@@ -16,6 +18,11 @@ struct PerceptFrame {
   /// Where the input knows it (the simulator): objects inside a cup or carried in a hand,
   /// object id → the cup's or hand's id.
   std::map<std::string, std::string> truth_holders;
+  /// The images, cloud and outlines of the frame, when the source was asked for them
+  /// (PerceptSource::setFrameViews); null otherwise.
+  std::shared_ptr<const FrameView> view;
+  /// Milliseconds per stage of making the percepts (render, segmentation, …), in stage order.
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 /// A recorded sequence of percept frames (the `--percepts FILE.jsonl` input).

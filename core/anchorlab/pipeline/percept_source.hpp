@@ -30,6 +30,9 @@ class PerceptSource {
   virtual bool next(PerceptFrame& frame) = 0;
   /// Back to the first frame.
   virtual void rewind() = 0;
+  /// Whether next() also fills PerceptFrame::view (images, cloud, outlines) for views. Off by
+  /// default, so headless runs pay nothing for it; sources without images ignore it.
+  virtual void setFrameViews(bool on) { (void)on; }
 };
 
 }  // namespace anchorlab::pipeline

@@ -1,7 +1,9 @@
+#include <chrono>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
 
+#include <anchorlab/common/stopwatch.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 
 namespace anchorlab::pipeline {
@@ -66,10 +68,14 @@ std::shared_ptr<const Snapshot> ReplayRunner::step() {
     throw std::logic_error("replay already finished");
   }
   const PerceptFrame frame = std::move(*ahead_);
+  auto start = std::chrono::steady_clock::now();
   const anchoring::FrameDecision decision = system_.process(frame.percepts, frame.time_s);
+  const double anchoring_ms = msSince(start);
+  start = std::chrono::steady_clock::now();
   std::vector<std::string> warnings;
   std::vector<anchoring::AnchoringEvent> track_events =
       reason(decision.frame, frame.time_s, warnings);
+  const double reasoning_ms = msSince(start);
   ++processed_;
   last_time_s_ = frame.time_s;
   readAhead();
@@ -79,6 +85,10 @@ std::shared_ptr<const Snapshot> ReplayRunner::step() {
   snapshot->warnings = std::move(warnings);
   snapshot->events.insert(snapshot->events.end(), track_events.begin(), track_events.end());
   snapshot->truth_holders = frame.truth_holders;
+  snapshot->view = frame.view;
+  snapshot->stage_ms = frame.stage_ms;
+  snapshot->stage_ms.emplace_back("anchoring", anchoring_ms);
+  snapshot->stage_ms.emplace_back("reasoning", reasoning_ms);
   return snapshot;
 }
 

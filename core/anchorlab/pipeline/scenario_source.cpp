@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <chrono>
 #include <set>
 
+#include <anchorlab/common/stopwatch.hpp>
 #include <anchorlab/pipeline/scenario_source.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
@@ -27,11 +29,31 @@ bool ScenarioSource::next(PerceptFrame& frame) {
   }
   const double time_s = player_.frameTime(next_);
   const sim::Scene scene = player_.sceneAt(time_s);
+  auto start = std::chrono::steady_clock::now();
   last_render_ = renderer_.render(scene, player_.seed(), next_);
+  frame.stage_ms = {{"render", msSince(start)}};
+  start = std::chrono::steady_clock::now();
   frame.time_s = time_s;
   frame.percepts =
       oracle_.segment(*last_render_, scene, time_s, player_.seed(), next_, class_labels_);
+  frame.stage_ms.emplace_back("oracle", msSince(start));
   frame.truth_holders = sim::truthHolders(player_, time_s);
+  frame.view.reset();
+  if (frame_views_) {
+    auto view =
+        std::make_shared<FrameView>(makeFrameView(sim::toRgbdFrame(*last_render_, scene, time_s)));
+    // The oracle's segment of a percept is its object's visible pixels.
+    for (const anchoring::Percept& percept : frame.percepts) {
+      cv::Mat mask;
+      for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (percept.truth_id && scene.objects[i].id == *percept.truth_id) {
+          mask = last_render_->instance == static_cast<int>(i + 1);
+        }
+      }
+      addOutline(*view, percept.id, mask);
+    }
+    frame.view = std::move(view);
+  }
   ++next_;
   return true;
 }

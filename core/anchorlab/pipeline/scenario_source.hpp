@@ -27,6 +27,7 @@ class ScenarioSource : public PerceptSource {
   const std::vector<std::string>& truthIds() const override { return truth_ids_; }
   bool next(PerceptFrame& frame) override;
   void rewind() override { next_ = 0; }
+  void setFrameViews(bool on) override { frame_views_ = on; }
 
   const sim::ScenarioPlayer& player() const { return player_; }
   /// The frame rendered by the last next(), for views and recorders; null before the first.
@@ -39,6 +40,7 @@ class ScenarioSource : public PerceptSource {
   std::vector<std::string> truth_ids_;
   std::vector<std::string> class_labels_;
   std::size_t next_ = 0;
+  bool frame_views_ = false;
   std::optional<sim::RenderedFrame> last_render_;
 };
 

@@ -2,12 +2,14 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <anchorlab/anchoring/anchor.hpp>
 #include <anchorlab/anchoring/anchoring_event.hpp>
+#include <anchorlab/pipeline/frame_view.hpp>
 
 #include <Eigen/Core>
 
@@ -60,6 +62,12 @@ struct Snapshot {
   std::vector<std::string> warnings;
   /// Where the input knows it: objects inside a cup or carried in a hand, object id → holder.
   std::map<std::string, std::string> truth_holders;
+  /// The frame's images, cloud and outlines (outlines in `percepts` order) when the source
+  /// made them; null otherwise.
+  std::shared_ptr<const FrameView> view;
+  /// Milliseconds per stage: the source's (render, segmentation, …), then "anchoring" and
+  /// "reasoning".
+  std::vector<std::pair<std::string, double>> stage_ms;
 };
 
 /// The snapshot of the system right after it processed `decision` from `percepts`.

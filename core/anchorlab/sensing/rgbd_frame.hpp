@@ -25,6 +25,8 @@ struct FrameTruth {
   std::vector<std::string> class_labels;
   /// Objects inside a cup or carried in a hand: object id → the cup's or hand's id.
   std::map<std::string, std::string> holders;
+  /// Corners of the table top in the world's x–y plane, metres, counter-clockwise.
+  std::vector<Eigen::Vector2d> table_xy;
 
   bool empty() const { return object_ids.empty(); }
 };

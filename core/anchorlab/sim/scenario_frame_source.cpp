@@ -59,6 +59,9 @@ sensing::RgbdFrame toRgbdFrame(const RenderedFrame& rendered, const Scene& scene
   frame.points = rendered.points;
   frame.truth.instance = rendered.instance;
   frame.truth.visible_fraction = rendered.visible_fraction;
+  const Eigen::Vector2d half = scene.room.table_size_m / 2.0;
+  frame.truth.table_xy = {
+      {-half.x(), -half.y()}, {half.x(), -half.y()}, {half.x(), half.y()}, {-half.x(), half.y()}};
   for (const SceneObject& object : scene.objects) {
     frame.truth.object_ids.push_back(object.id);
     frame.truth.class_labels.push_back(object.class_label);

@@ -1,0 +1,72 @@
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include <anchorlab/pipeline/frame_view.hpp>
+#include <anchorlab/sensing/rgbd_frame.hpp>
+
+namespace anchorlab::pipeline {
+
+FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
+  FrameView view;
+  view.intrinsics = frame.intrinsics;
+  view.camera_to_target = frame.camera_to_target;
+  view.target_frame = frame.target_frame;
+  // The frame's images belong to the source, which may reuse them: views keep their own copy.
+  view.bgr = frame.bgr.clone();
+  view.depth_mm = frame.depth_mm.clone();
+  view.table_xy = frame.truth.table_xy;
+  view.cloud_step = std::max(1, cloud_step);
+  const bool coloured = frame.bgr.size() == frame.points.size() && frame.bgr.type() == CV_8UC3;
+  if (frame.points.type() != CV_32FC3) {
+    return view;
+  }
+  const Eigen::Isometry3f to_target = frame.camera_to_target.cast<float>();
+  view.cloud_points.reserve(static_cast<std::size_t>(frame.points.total()) /
+                            static_cast<std::size_t>(view.cloud_step * view.cloud_step));
+  for (int v = 0; v < frame.points.rows; v += view.cloud_step) {
+    const auto* row = frame.points.ptr<cv::Vec3f>(v);
+    const auto* colours = coloured ? frame.bgr.ptr<cv::Vec3b>(v) : nullptr;
+    for (int u = 0; u < frame.points.cols; u += view.cloud_step) {
+      const cv::Vec3f& p = row[u];
+      if (!std::isfinite(p[2])) {
+        continue;
+      }
+      view.cloud_points.push_back(to_target * Eigen::Vector3f(p[0], p[1], p[2]));
+      if (colours != nullptr) {
+        const cv::Vec3b& c = colours[u];
+        view.cloud_rgb.push_back({c[2], c[1], c[0]});
+      } else {
+        view.cloud_rgb.push_back({200, 200, 200});
+      }
+    }
+  }
+  return view;
+}
+
+void addOutline(FrameView& view, const std::string& percept_id, const cv::Mat& mask) {
+  PerceptOutline outline;
+  outline.percept_id = percept_id;
+  if (!mask.empty()) {
+    cv::Mat binary = mask != 0;
+    cv::findContours(binary, outline.contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    outline.box = cv::boundingRect(binary);
+  }
+  view.outlines.push_back(std::move(outline));
+}
+
+bool projectToImage(const FrameView& view, const Eigen::Vector3d& point, cv::Point2d& pixel) {
+  const sensing::CameraIntrinsics& k = view.intrinsics;
+  if (k.fx <= 0.0 || k.fy <= 0.0) {
+    return false;
+  }
+  const Eigen::Vector3d p = view.camera_to_target.inverse() * point;
+  if (p.z() <= 1e-6) {
+    return false;
+  }
+  pixel = {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
+  return true;
+}
+
+}  // namespace anchorlab::pipeline
