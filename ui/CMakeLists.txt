@@ -9,6 +9,10 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/anchor_table_model.cpp
   anchorlab/ui/event_log_model.cpp
   anchorlab/ui/elided_label.cpp
+  anchorlab/ui/label_layout.cpp
+  anchorlab/ui/camera_view.cpp
+  anchorlab/ui/relation_texts.cpp
+  anchorlab/ui/map_view.cpp
   anchorlab/ui/main_window.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)

@@ -10,6 +10,8 @@ add_executable(anchorlab_ui_tests
   event_log_model_test.cpp
   replay_controller_test.cpp
   main_window_test.cpp
+  camera_view_test.cpp
+  map_view_test.cpp
 )
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test
                                                  anchorlab_warnings)
