@@ -13,6 +13,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/camera_view.cpp
   anchorlab/ui/relation_texts.cpp
   anchorlab/ui/map_view.cpp
+  anchorlab/ui/timeline_widget.cpp
   anchorlab/ui/main_window.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)

@@ -12,6 +12,7 @@ add_executable(anchorlab_ui_tests
   main_window_test.cpp
   camera_view_test.cpp
   map_view_test.cpp
+  timeline_widget_test.cpp
 )
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test
                                                  anchorlab_warnings)
