@@ -220,9 +220,13 @@ void CameraView::drawOutlines(QPainter& painter, LabelLayout& labels) const {
       path.addPolygon(polygon);
       path.closeSubpath();
     }
-    painter.setPen(
-        QPen(colour, highlighted ? 4.0 : 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    const double width = highlighted ? 4.0 : 2.0;
     painter.setBrush(Qt::NoBrush);
+    // A pale halo under the line: a dark hue on a dark object (brown on a red cup) still shows.
+    painter.setPen(
+        QPen(QColor(255, 255, 255, 140), width + 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPath(path);
+    painter.setPen(QPen(colour, width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     painter.drawPath(path);
 
     QString text = tr("unmatched %1").arg(QString::fromStdString(outline.percept_id));

@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kPadding = 3.0;
 constexpr double kGap = 3.0;
+constexpr double kRingStep = 16.0;
 
 double overlapArea(const QRectF& a, const QRectF& b) {
   const QRectF both = a.intersected(b);
@@ -45,7 +46,8 @@ QRectF LabelLayout::place(const QRectF& target, const QSizeF& size) {
   double best_cost = std::numeric_limits<double>::infinity();
   // Rings of candidates, nearest first; within a ring the order is the preferred side.
   for (int ring = 0; ring < 4; ++ring) {
-    const double out = kGap + ring * (h + kGap);
+    // Rings a line apart, not a label apart: a tall label would otherwise jump far away.
+    const double out = kGap + ring * kRingStep;
     const std::array<QPointF, 6> corners = {
         QPointF(target.left(), target.top() - out - h),          // above, left-aligned
         QPointF(target.right() + out, target.top()),             // right, top-aligned
@@ -100,9 +102,10 @@ void drawLabel(QPainter& painter, const QRectF& rect, const QStringList& lines,
     painter.setPen(QPen(background, 1.0));
     painter.drawLine(from, to);
   }
-  painter.setPen(Qt::NoPen);
+  // A dark rim keeps a label apart from a backdrop of its own hue (a brown label on a table).
+  painter.setPen(QPen(background.darker(220), 1.0));
   QColor fill = background;
-  fill.setAlpha(225);
+  fill.setAlpha(235);
   painter.setBrush(fill);
   painter.drawRoundedRect(rect, 3.0, 3.0);
   // White on the light palette hues is hard to read: dark text there.

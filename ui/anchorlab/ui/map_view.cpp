@@ -172,6 +172,14 @@ void MapView::paintEvent(QPaintEvent* /*event*/) {
   LabelLayout labels(QRectF(rect()).adjusted(2, 2, -2, -28));  // the scale bar's strip kept
   for (const pipeline::AnchorSummary& anchor : snapshot_->anchors) {
     labels.addObstacle(footprint(anchor));
+    // Labels should not hide where the block may be either.
+    if (show_particles_ && anchor.belief && !anchor.belief->particles.empty()) {
+      QPolygonF cloud;
+      for (const anchoring::WeightedPosition& p : anchor.belief->particles) {
+        cloud << worldToWidget(p.position_m.head<2>());
+      }
+      labels.addObstacle(cloud.boundingRect().adjusted(-3, -3, 3, 3));
+    }
   }
   drawAnchors(painter, labels);
   drawScaleBar(painter);
