@@ -1,5 +1,12 @@
 # anchorlab_ui: Qt widgets and the controllers that drive anchorlab_core from the GUI
-# (DESIGN.md §2). No algorithm lives here; VTK views come later in their own sources.
+# (DESIGN.md §2). No algorithm lives here.
+
+# The 3-D view: plain VTK actors in a QVTKOpenGLNativeWidget (DESIGN.md §4.17), only the modules
+# it uses. RenderingFreeType draws the anchor labels; RenderingOpenGL2 supplies the OpenGL
+# classes behind the abstract mappers and renderers, registered by vtk_module_autoinit below.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
+  GUISupportQt)
 
 add_library(anchorlab_ui STATIC
   anchorlab/ui/snapshot_types.cpp
@@ -10,6 +17,9 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/event_log_model.cpp
   anchorlab/ui/elided_label.cpp
   anchorlab/ui/main_window.cpp
+  anchorlab/ui/poly_actor.cpp
+  anchorlab/ui/scene_builder.cpp
+  anchorlab/ui/scene_view.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)
 # The Q_OBJECT headers sit next to their sources, so AUTOMOC finds them without a list.
@@ -17,4 +27,7 @@ set_target_properties(anchorlab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(anchorlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(anchorlab_ui
   PUBLIC anchorlab_core Qt5::Widgets
-  PRIVATE anchorlab_warnings)
+  PRIVATE anchorlab_warnings VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+          VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)
+vtk_module_autoinit(TARGETS anchorlab_ui
+  MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

@@ -10,10 +10,14 @@ add_executable(anchorlab_ui_tests
   event_log_model_test.cpp
   replay_controller_test.cpp
   main_window_test.cpp
+  scene_builder_test.cpp
+  scene_view_test.cpp
 )
+# The scene tests look at the builder's VTK camera and props.
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test
-                                                 anchorlab_warnings)
+                                                 VTK::RenderingCore anchorlab_warnings)
 add_test(NAME ui_tests COMMAND anchorlab_ui_tests)
 set_tests_properties(ui_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1"
   LABELS "ui")
+
