@@ -19,6 +19,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/main_window.cpp
   anchorlab/ui/poly_actor.cpp
   anchorlab/ui/scene_builder.cpp
+  anchorlab/ui/scene_camera.cpp
   anchorlab/ui/scene_view.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)

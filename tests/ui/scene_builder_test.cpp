@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <map>
 
 #include <QColor>
 #include <gtest/gtest.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
@@ -34,6 +36,32 @@ struct BuiltScene {
 
 int propCount(const SceneBuilder& builder) {
   return builder.renderer()->GetViewProps()->GetNumberOfItems();
+}
+
+/// Where the label `text` is anchored, target frame, metres.
+Eigen::Vector3d labelPosition(const SceneBuilder& builder, const std::string& text) {
+  vtkPropCollection* props = builder.renderer()->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp()) {
+    auto* label = vtkBillboardTextActor3D::SafeDownCast(prop);
+    if (label && text == label->GetInput()) {
+      return Eigen::Vector3d(label->GetPosition());
+    }
+  }
+  return Eigen::Vector3d::Constant(-1.0);
+}
+
+/// The screen offset (pixels up) of each label in the renderer, by text.
+std::map<std::string, int> labelOffsets(const SceneBuilder& builder) {
+  std::map<std::string, int> offsets;
+  vtkPropCollection* props = builder.renderer()->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp()) {
+    if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
+      offsets[label->GetInput()] = label->GetDisplayOffset()[1];
+    }
+  }
+  return offsets;
 }
 
 TEST(SceneBuilder, ShowsTheCloudParticlesAndABoxAndLabelPerAnchorNotLost) {
@@ -125,6 +153,21 @@ TEST(SceneBuilder, ReusesActorsAndRemovesThoseOfAnchorsGoneOrLost) {
   EXPECT_EQ(propCount(scene.builder), props - 3 * 4);
 }
 
+TEST(SceneBuilder, StacksTheLabelOfAnAnchorHiddenUnderAnother) {
+  BuiltScene scene;
+  pipeline::Snapshot covered = scene.snapshot;
+  covered.anchors[2].position_m = covered.anchors[1].position_m;  // block-1 under cup-2
+  covered.anchors[2].size_m = covered.anchors[1].size_m;
+  scene.builder.update(covered, scene.trails);
+  const auto offsets = labelOffsets(scene.builder);
+  ASSERT_EQ(offsets.size(), 3u);
+  EXPECT_EQ(offsets.at("cup-1"), 0);
+  EXPECT_EQ(offsets.at("cup-2"), 0) << "observed labels keep their place";
+  EXPECT_GT(offsets.at("block-1"), 10) << "the tracked one moves up a row";
+  EXPECT_EQ(labelPosition(scene.builder, "block-1"), labelPosition(scene.builder, "cup-2"))
+      << "over the cup, not inside it";
+}
+
 TEST(SceneBuilder, ShowsNoCloudWithoutAView) {
   BuiltScene scene;
   pipeline::Snapshot no_view = scene.snapshot;
@@ -134,18 +177,21 @@ TEST(SceneBuilder, ShowsNoCloudWithoutAView) {
   EXPECT_EQ(scene.builder.boxCount(), 3u);
 }
 
-TEST(SceneBuilder, ResetCameraStandsAtTheSensorOrInFrontAndAbove) {
+TEST(SceneBuilder, ResetCameraLooksAtTheAnchorsFromTheSensorOrFromFrontAndAbove) {
   BuiltScene scene;
   vtkCamera* camera = scene.builder.renderer()->GetActiveCamera();
   scene.builder.resetCamera(&scene.snapshot);
-  const Eigen::Vector3d eye = test::shellGameCameraToWorld().translation();
+  const Eigen::Vector3d sensor = test::shellGameCameraToWorld().translation();
   const Eigen::Vector3d position(camera->GetPosition());
-  EXPECT_LT((position - eye).norm(), 1e-6);
   const Eigen::Vector3d focal(camera->GetFocalPoint());
-  EXPECT_GT(
-      (focal - position).normalized().dot((Eigen::Vector3d(0.0, 0.1, 0.0) - eye).normalized()),
-      0.99)
-      << "looks where the sensor looks (the table)";
+  Eigen::Vector3d anchors_mean = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    anchors_mean += scene.snapshot.anchors[i].position_m / 3.0;
+  }
+  EXPECT_LT((focal - anchors_mean).norm(), 1e-9) << "looks at the anchors not lost";
+  EXPECT_GT((position - focal).normalized().dot((sensor - focal).normalized()), 1.0 - 1e-9)
+      << "from the sensor's direction";
+  EXPECT_LT((position - focal).norm(), (sensor - focal).norm()) << "nearer than the sensor";
   EXPECT_GT(Eigen::Vector3d(camera->GetViewUp()).z(), 0.5) << "z is up";
 
   pipeline::Snapshot no_view = scene.snapshot;
@@ -177,6 +223,7 @@ TEST(SceneBuilder, ShowsEveryCloudPointOfTheShellGame) {
   }
   const pipeline::Snapshot& last = *snapshots.back();
   EXPECT_EQ(builder.boxCount(), 4u) << "three cups and the block, all in view before 1 s";
+  EXPECT_EQ(builder.labelTexts().size(), 4u);
   for (const pipeline::AnchorSummary& anchor : last.anchors) {
     EXPECT_EQ(builder.anchorColorRgb(anchor.id), rgbOf(anchorColor(anchor.id)));
     EXPECT_EQ(builder.trailPointCount(anchor.id), trails.trail(anchor.id).size());

@@ -55,23 +55,28 @@ TEST(SceneView, KeepsTheSceneUpToDateWithoutOpenGl) {
   view.resetView();
 }
 
-TEST(SceneView, RPutsTheCameraBackAtTheSensor) {
+TEST(SceneView, RPutsTheCameraBack) {
   SceneView view;
   view.show();
   AnchorTrails trails;
   view.showSnapshot(std::make_shared<const pipeline::Snapshot>(test::handMadeSnapshot()), trails);
   vtkCamera* camera = view.builder().renderer()->GetActiveCamera();
-  const Eigen::Vector3d eye = test::shellGameCameraToWorld().translation();
-  EXPECT_LT((Eigen::Vector3d(camera->GetPosition()) - eye).norm(), 1e-6)
-      << "the first snapshot with a view places the camera";
+  const Eigen::Vector3d placed(camera->GetPosition());
+  EXPECT_LT(placed.y(), -0.2) << "the first snapshot with a view places the camera in front of "
+                                 "the table, towards the sensor (VTK's default is at y = 0)";
 
   camera->SetPosition(3.0, 3.0, 3.0);
-  view.showSnapshot(std::make_shared<const pipeline::Snapshot>(test::handMadeSnapshot(1)), trails);
+  const pipeline::Snapshot newest = test::handMadeSnapshot(1);
+  view.showSnapshot(std::make_shared<const pipeline::Snapshot>(newest), trails);
   EXPECT_EQ(Eigen::Vector3d(camera->GetPosition()), Eigen::Vector3d(3.0, 3.0, 3.0))
       << "later snapshots leave the camera where the user put it";
 
   QTest::keyClick(&view, Qt::Key_R);
-  EXPECT_LT((Eigen::Vector3d(camera->GetPosition()) - eye).norm(), 1e-6);
+  SceneBuilder reference;
+  reference.resetCamera(&newest);
+  const Eigen::Vector3d expected(reference.renderer()->GetActiveCamera()->GetPosition());
+  EXPECT_LT((Eigen::Vector3d(camera->GetPosition()) - expected).norm(), 1e-9)
+      << "R places the camera for the newest snapshot";
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
-#include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -16,6 +15,7 @@
 #include <anchorlab/ui/anchor_palette.hpp>
 #include <anchorlab/ui/poly_actor.hpp>
 #include <anchorlab/ui/scene_builder.hpp>
+#include <anchorlab/ui/scene_camera.hpp>
 
 namespace anchorlab::ui {
 
@@ -25,8 +25,8 @@ using anchoring::AnchorState;
 
 constexpr double kBackgroundRgb[3] = {0.11, 0.12, 0.14};
 constexpr double kTableRgb[3] = {0.75, 0.75, 0.72};
-constexpr double kCloudPointSizePx = 2.0;
-constexpr double kParticlePointSizePx = 4.0;
+constexpr double kCloudPointSizePx = 3.0;
+constexpr double kParticlePointSizePx = 5.0;
 constexpr double kTrailLineWidthPx = 2.0;
 constexpr double kObservedBoxLineWidthPx = 2.5;
 constexpr double kTrackedBoxLineWidthPx = 1.5;
@@ -38,10 +38,10 @@ constexpr int kTrackedDashesPerEdge = 5;
 /// Labels float this far above the box top, metres.
 constexpr double kLabelLift_m = 0.02;
 constexpr int kLabelFontSizePx = 14;
-/// The default viewpoint relative to the scene centre (in front, above; z up), metres.
-constexpr double kDefaultEyeOffset_m[3] = {0.0, -0.9, 0.6};
-constexpr double kDefaultViewAngleDeg = 40.0;
-constexpr double kDegreesPerRadian = 57.29577951308232;
+/// Labels of boxes nearer than this in x–y share a place and stack, metres; a row of the stack
+/// is this high on screen, pixels.
+constexpr double kLabelClearance_m = 0.06;
+constexpr int kLabelRowPx = 20;
 
 std::array<double, 3> rgbOf(const QColor& color) {
   return {color.redF(), color.greenF(), color.blueF()};
@@ -87,6 +87,8 @@ struct AnchorActors {
   PolyActor trail;
   AnchorState state = AnchorState::kObserved;
   std::array<double, 3> color{};
+  /// Centre of the box's top face, target frame, metres.
+  Eigen::Vector3d top = Eigen::Vector3d::Zero();
 };
 
 }  // namespace
@@ -185,8 +187,7 @@ struct SceneBuilder::Impl {
     a.box.setPoints(boxEdgeSegments(anchor.position_m, anchor.size_m, dashes));
     a.box.useSegments();
     applyBoxStyle(anchor.id, a);
-    const Eigen::Vector3d top = anchor.position_m + Eigen::Vector3d(0, 0, anchor.size_m.z() / 2);
-    a.label->SetPosition(top.x(), top.y(), top.z() + kLabelLift_m);
+    a.top = anchor.position_m + Eigen::Vector3d(0, 0, anchor.size_m.z() / 2);
 
     std::vector<Eigen::Vector3d> particles;
     if (anchor.state == AnchorState::kTracked && anchor.belief) {
@@ -229,27 +230,34 @@ struct SceneBuilder::Impl {
     return it == anchors.end() ? nullptr : it->second.get();
   }
 
-  /// Where the camera looks: the table's centre, else the anchors' mean, else the origin.
-  Eigen::Vector3d sceneCentre(const pipeline::Snapshot* snapshot) const {
-    if (snapshot && snapshot->view && !snapshot->view->table_xy.empty()) {
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-      for (const Eigen::Vector2d& xy : snapshot->view->table_xy) {
-        sum += xy;
-      }
-      sum /= static_cast<double>(snapshot->view->table_xy.size());
-      return {sum.x(), sum.y(), 0.0};
-    }
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int count = 0;
-    if (snapshot) {
-      for (const pipeline::AnchorSummary& anchor : snapshot->anchors) {
-        if (anchor.state != AnchorState::kLost) {
-          sum += anchor.position_m;
-          ++count;
+  /// Places each label above its box, or above every box standing over it: a block hidden
+  /// under a cup would otherwise have its label inside the cup, behind the cup's points. Labels
+  /// that end up at one place stack a row apart: observed anchors' first, then tracked ones.
+  void placeLabels() {
+    std::vector<AnchorActors*> order;
+    for (const AnchorState state : {AnchorState::kObserved, AnchorState::kTracked}) {
+      for (auto& [id, actors] : anchors) {
+        if (actors->state == state) {
+          order.push_back(actors.get());
         }
       }
     }
-    return count > 0 ? Eigen::Vector3d(sum / count) : Eigen::Vector3d::Zero();
+    auto near = [](const AnchorActors* a, const AnchorActors* b) {
+      return (a->top - b->top).head<2>().norm() < kLabelClearance_m;
+    };
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      AnchorActors* a = order[i];
+      double z = a->top.z();
+      for (const AnchorActors* b : order) {
+        if (near(a, b)) {
+          z = std::max(z, b->top.z());
+        }
+      }
+      const auto below = std::count_if(order.begin(), order.begin() + static_cast<long>(i),
+                                       [&](const AnchorActors* b) { return near(a, b); });
+      a->label->SetPosition(a->top.x(), a->top.y(), z + kLabelLift_m);
+      a->label->SetDisplayOffset(0, static_cast<int>(below) * kLabelRowPx);
+    }
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -284,6 +292,7 @@ void SceneBuilder::update(const pipeline::Snapshot& snapshot, const AnchorTrails
   for (auto& [id, actors] : previous) {
     impl_->removeActors(*actors);
   }
+  impl_->placeLabels();
   impl_->renderer->ResetCameraClippingRange();
 }
 
@@ -348,32 +357,7 @@ vtkRenderer* SceneBuilder::renderer() const {
 }
 
 void SceneBuilder::resetCamera(const pipeline::Snapshot* snapshot) {
-  vtkCamera* camera = impl_->renderer->GetActiveCamera();
-  const Eigen::Vector3d centre = impl_->sceneCentre(snapshot);
-  if (snapshot && snapshot->view) {
-    // Stand where the sensor stands, so the 3-D view starts as the camera image does.
-    const pipeline::FrameView& view = *snapshot->view;
-    const Eigen::Vector3d eye = view.camera_to_target.translation();
-    const Eigen::Vector3d forward = view.camera_to_target.linear().col(2);
-    const Eigen::Vector3d up = -view.camera_to_target.linear().col(1);  // optical y is down
-    const double depth = std::max(0.3, (centre - eye).dot(forward));
-    const Eigen::Vector3d focal = eye + forward * depth;
-    camera->SetPosition(eye.x(), eye.y(), eye.z());
-    camera->SetFocalPoint(focal.x(), focal.y(), focal.z());
-    camera->SetViewUp(up.x(), up.y(), up.z());
-    // VTK's view angle is the vertical field of view, as the lens gives it.
-    const bool known_lens = view.intrinsics.fy > 0.0 && view.intrinsics.height > 0;
-    const double half_angle_rad = std::atan(view.intrinsics.height / 2.0 / view.intrinsics.fy);
-    camera->SetViewAngle(known_lens ? 2.0 * half_angle_rad * kDegreesPerRadian
-                                    : kDefaultViewAngleDeg);
-  } else {
-    camera->SetPosition(centre.x() + kDefaultEyeOffset_m[0], centre.y() + kDefaultEyeOffset_m[1],
-                        centre.z() + kDefaultEyeOffset_m[2]);
-    camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
-    camera->SetViewUp(0.0, 0.0, 1.0);
-    camera->SetViewAngle(kDefaultViewAngleDeg);
-  }
-  camera->OrthogonalizeViewUp();
+  placeCamera(*impl_->renderer->GetActiveCamera(), snapshot);
   impl_->renderer->ResetCameraClippingRange();
 }
 

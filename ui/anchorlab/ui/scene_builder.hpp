@@ -69,9 +69,10 @@ class SceneBuilder {
   /// adds it to its render window.
   vtkRenderer* renderer() const;
 
-  /// Points the camera at the table and anchors: from the snapshot's camera pose
-  /// (FrameView::camera_to_target) when it has a view, else from a default oblique viewpoint in
-  /// front of and above the anchors (z up). `snapshot` may be null.
+  /// Points the camera at the anchors (their mean; the table's centre without anchors; the
+  /// origin without either): from the direction of the snapshot's sensor
+  /// (FrameView::camera_to_target), nearer than it, when it has a view; else from a default
+  /// oblique viewpoint in front of and above them (z up). `snapshot` may be null.
   void resetCamera(const pipeline::Snapshot* snapshot);
 
  private:
