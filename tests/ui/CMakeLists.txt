@@ -21,3 +21,16 @@ set_tests_properties(ui_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1"
   LABELS "ui")
 
+# Tests that render with OpenGL: they need a display (Xvfb will do), so they carry the label
+# "gl", which packaging/test.sh leaves out without DISPLAY; without GL they skip.
+add_executable(anchorlab_ui_gl_tests
+  gl_test_main.cpp
+  scene_view_gl_test.cpp
+)
+target_link_libraries(anchorlab_ui_gl_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest
+                                                    Qt5::Test anchorlab_warnings)
+add_test(NAME ui_gl_tests COMMAND anchorlab_ui_gl_tests)
+# The suite's environment sets the offscreen platform for every test; this one needs the display.
+set_tests_properties(ui_gl_tests PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_QPA_OFFSCREEN_NO_GLX="
+  LABELS "gl")
