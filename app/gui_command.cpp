@@ -10,6 +10,7 @@
 #include <anchorlab/common/version.hpp>
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/scene_view.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
 
 #include "app_options.hpp"
@@ -80,6 +81,8 @@ int guiCommand(int argc, char** argv) {
                  "or set QT_QPA_PLATFORM=offscreen\n");
     return 2;
   }
+  // VTK's OpenGL widget needs its surface format as the default before the application exists.
+  ui::SceneView::prepareSurfaceFormat();
   QApplication application(argc, argv);
   QApplication::setApplicationName("anchorlab");
   QApplication::setApplicationVersion(versionString());
