@@ -121,10 +121,11 @@ struct SceneBuilder::Impl {
       shown_view = view;
       if (view) {
         cloud.setPoints(view->cloud_points);
+        // A source without colours (or with a mismatched count) still shows its geometry.
         const bool coloured = view->cloud_rgb.size() == view->cloud_points.size();
+        static constexpr std::array<std::uint8_t, 3> kGrey = {160, 160, 160};
         cloud_rgb->SetNumberOfTuples(static_cast<vtkIdType>(view->cloud_points.size()));
         for (std::size_t i = 0; i < view->cloud_points.size(); ++i) {
-          static constexpr std::array<std::uint8_t, 3> kGrey = {160, 160, 160};
           cloud_rgb->SetTypedTuple(static_cast<vtkIdType>(i),
                                    coloured ? view->cloud_rgb[i].data() : kGrey.data());
         }
