@@ -2,18 +2,26 @@
 
 #include <cstdio>
 #include <exception>
+#include <limits>
+#include <optional>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
+#include <anchorlab/cloud/pcd_sequence_source.hpp>
+#include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
+#include <anchorlab/pipeline/builtin_sequence.hpp>
+#include <anchorlab/pipeline/sequence_source.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
 #include <anchorlab/ui/scene_view.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
 
 #include "app_options.hpp"
+#include "perception_inputs.hpp"
 #include "reasoning_inputs.hpp"
 
 namespace anchorlab::app {
@@ -45,6 +53,48 @@ void configureParser(QCommandLineParser& parser) {
   parser.addOption(
       {"speed", "Playback speed relative to stream time (0 = as fast as possible).", "FACTOR"});
   parser.addOption({"exit-at-end", "Quit once the whole input has been played (scripted runs)."});
+  parser.addOption({"screenshot",
+                    "Play, save the whole window to FILE (PNG) once --after SECONDS of stream "
+                    "time have been shown, and quit (works offscreen, with the 3-D stand-in).",
+                    "FILE"});
+  parser.addOption({"query",
+                    "Fill the window's query box with GOAL (e.g. 'under(block-1, C)'), asked "
+                    "after every frame.",
+                    "GOAL"});
+  parser.addOption(
+      {"after", "Stream time of the --screenshot, seconds (default: the last frame).", "SECONDS"});
+}
+
+/// The sources File ▸ Open makes, with the configuration, perception and seed of the command
+/// line.
+ui::SourceFactory sourceFactory(const config::StageParams& params, const std::string& perception,
+                                std::optional<std::uint64_t> seed) {
+  return [params, perception,
+          seed](const ui::SourceRequest& request) -> std::unique_ptr<pipeline::PerceptSource> {
+    const std::string value = request.value.toStdString();
+    switch (request.kind) {
+      case ui::SourceRequest::Kind::kScenario:
+      case ui::SourceRequest::Kind::kScenarioFile:
+        return scenarioSource(sim::resolveScenario(value), seed, params,
+                              perception == "oracle" ? nullptr : makePerception(params));
+      case ui::SourceRequest::Kind::kSequence:
+        return perceivingSource(std::make_unique<cloud::PcdSequenceSource>(value),
+                                makePerception(params));
+      case ui::SourceRequest::Kind::kPercepts:
+        return std::make_unique<pipeline::SequenceSource>(
+            value == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
+                                                    : pipeline::readPerceptSequenceFile(value));
+    }
+    throw InputError("unknown source kind");
+  };
+}
+
+QStringList shippedScenarioNames() {
+  QStringList names;
+  for (const std::string& name : sim::builtinScenarioNames()) {
+    names << QString::fromStdString(name);
+  }
+  return names;
 }
 
 bool asksForHelpOrVersion(int argc, char** argv) {
@@ -84,6 +134,7 @@ int guiCommand(int argc, char** argv) {
   // VTK's OpenGL widget needs its surface format as the default before the application exists.
   ui::SceneView::prepareSurfaceFormat();
   QApplication application(argc, argv);
+  QApplication::setOrganizationName("anchorlab");
   QApplication::setApplicationName("anchorlab");
   QApplication::setApplicationVersion(versionString());
   QCommandLineParser parser;
@@ -116,7 +167,44 @@ int guiCommand(int argc, char** argv) {
       controller.setReasonerFactory(
           [&parser, reasoning_params] { return reasonerFrom(parser, reasoning_params); });
     }
+    double screenshot_after_s = std::numeric_limits<double>::infinity();
+    if (parser.isSet("after")) {
+      bool ok = false;
+      screenshot_after_s = parser.value("after").toDouble(&ok);
+      if (!ok || screenshot_after_s < 0.0 || !parser.isSet("screenshot")) {
+        std::fprintf(stderr, "anchorlab: --after: expected seconds ≥ 0, with --screenshot\n");
+        return 2;
+      }
+    }
+    std::optional<std::uint64_t> seed;
+    if (parser.isSet("seed")) {
+      seed = parser.value("seed").toULongLong();  // checked by loadCommonInputs
+    }
     ui::MainWindow window(&controller);
+    window.setSourceFactory(sourceFactory(inputs.params, perceptionChoice(parser), seed),
+                            shippedScenarioNames());
+    if (!parser.isSet("screenshot")) {
+      // Screenshots show the default layout, whatever the user arranged last time.
+      window.restoreSettings();
+    }
+    if (parser.isSet("query")) {
+      window.askQuery(parser.value("query"));
+    }
+    int exit_code = 0;
+    if (parser.isSet("screenshot")) {
+      window.scheduleScreenshot(parser.value("screenshot"), screenshot_after_s);
+      QObject::connect(&window, &ui::MainWindow::screenshotTaken, &application,
+                       [&exit_code](const QString& path, bool ok) {
+                         if (ok) {
+                           std::printf("anchorlab: saved the window to %s\n", qPrintable(path));
+                         } else {
+                           std::fprintf(stderr, "anchorlab: could not write %s\n",
+                                        qPrintable(path));
+                           exit_code = 1;
+                         }
+                         QCoreApplication::quit();
+                       });
+    }
     if (parser.isSet("exit-at-end")) {
       // Queued, so the window takes in the last snapshot before the event loop ends.
       QObject::connect(&controller, &ui::ReplayController::finished, &application,
@@ -124,7 +212,8 @@ int guiCommand(int argc, char** argv) {
     }
     window.show();
     controller.play();
-    return application.exec();
+    const int loop_code = application.exec();
+    return exit_code != 0 ? exit_code : loop_code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "anchorlab: %s\n", e.what());
     return 1;

@@ -113,6 +113,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/sequence_source.cpp
   anchorlab/pipeline/scenario_source.cpp
   anchorlab/pipeline/perceiving_source.cpp
+  anchorlab/pipeline/anchor_json.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/pipeline/hidden_object_log.cpp
   anchorlab/sim/scene.cpp

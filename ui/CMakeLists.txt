@@ -21,11 +21,18 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/relation_texts.cpp
   anchorlab/ui/map_view.cpp
   anchorlab/ui/timeline_widget.cpp
+  anchorlab/ui/snapshot_history.cpp
+  anchorlab/ui/pipeline_status.cpp
+  anchorlab/ui/source_request.cpp
+  anchorlab/ui/window_settings.cpp
+  anchorlab/ui/query_panel.cpp
+  anchorlab/ui/shortcuts_dialog.cpp
   anchorlab/ui/main_window.cpp
   anchorlab/ui/poly_actor.cpp
   anchorlab/ui/scene_builder.cpp
   anchorlab/ui/scene_camera.cpp
   anchorlab/ui/scene_view.cpp
+  anchorlab/ui/main_window_playback.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)
 # The Q_OBJECT headers sit next to their sources, so AUTOMOC finds them without a list.

@@ -48,6 +48,15 @@ check "no display: points at run" contains "$work/nodisplay" "anchorlab run"
 QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 timeout 120 "$anchorlab" --scenario simple-occlusion --speed 0 --exit-at-end >"$work/gui" 2>&1
 check "offscreen window plays to the end and exits 0" [ $? -eq 0 ]
 
+# --screenshot plays until --after seconds of stream time, saves the whole window and quits.
+QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 timeout 300 "$anchorlab" --scenario shell-game --perception oracle --speed 0 --screenshot "$work/window.png" --after 3 >"$work/shot.out" 2>&1
+check "--screenshot exits 0" [ $? -eq 0 ]
+check "--screenshot says where" contains "$work/shot.out" "saved the window to $work/window.png"
+check "--screenshot writes a PNG" sh -c "head -c 8 '$work/window.png' | od -An -c | grep -q 'P   N   G'"
+QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 "$anchorlab" --after 3 >/dev/null 2>"$work/after.err"
+check "--after without --screenshot: exit 2" [ $? -eq 2 ]
+check "--after without --screenshot: says so" contains "$work/after.err" "--after"
+
 # By default the simulator plays the shell game.
 "$anchorlab" run >"$work/default.out" 2>&1
 check "default run exits 0" [ $? -eq 0 ]

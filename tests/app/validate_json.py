@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """validate_json.py [--jsonl] SCHEMA FILE...: checks files (or each line of JSON Lines files)
 against a JSON Schema (draft 2020-12). Prints one line per problem; exit 1 if any."""
+import glob
 import json
+import os
 import sys
 
 import jsonschema
+from referencing import Registry, Resource
 
 
 def main(argv):
@@ -16,7 +19,15 @@ def main(argv):
     with open(args[0]) as f:
         schema = json.load(f)
     jsonschema.Draft202012Validator.check_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    # Schemas refer to each other by $id (e.g. anchors → run-report's anchor): register the
+    # schemas next to this one.
+    resources = []
+    for other in glob.glob(os.path.join(os.path.dirname(os.path.abspath(args[0])), "*.schema.json")):
+        with open(other) as f:
+            contents = json.load(f)
+        if "$id" in contents:
+            resources.append((contents["$id"], Resource.from_contents(contents)))
+    validator = jsonschema.Draft202012Validator(schema, registry=Registry().with_resources(resources))
     problems = 0
     for path in args[1:]:
         with open(path) as f:

@@ -15,6 +15,9 @@ add_executable(anchorlab_ui_tests
   timeline_widget_test.cpp
   scene_builder_test.cpp
   scene_view_test.cpp
+  snapshot_history_test.cpp
+  pipeline_status_test.cpp
+  monitoring_window_test.cpp
 )
 # The scene tests look at the builder's VTK camera and props.
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test

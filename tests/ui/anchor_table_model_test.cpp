@@ -4,6 +4,7 @@
 #include <QSortFilterProxyModel>
 #include <gtest/gtest.h>
 
+#include <anchorlab/ui/anchor_palette.hpp>
 #include <anchorlab/ui/anchor_table_model.hpp>
 
 #include "model_test_support.hpp"
@@ -53,7 +54,7 @@ QColor foreground(const QAbstractItemModel& m, int row, int column) {
 TEST(AnchorTableModel, IsEmptyBeforeTheFirstSnapshot) {
   AnchorTableModel model;
   EXPECT_EQ(model.rowCount(), 0);
-  EXPECT_EQ(model.columnCount(), 7);
+  EXPECT_EQ(model.columnCount(), 9);
   EXPECT_FALSE(model.data(model.index(0, 0)).isValid());
 }
 
@@ -86,7 +87,29 @@ TEST(AnchorTableModel, NamesItsColumns) {
   AnchorTableModel model;
   EXPECT_EQ(test::columnHeaders(model),
             QStringList({"id", "class", "colour", "state", "last seen (s)", "position (m)",
-                         "observations"}));
+                         "observations", "particles", "believed relations"}));
+}
+
+TEST(AnchorTableModel, ShowsATrackedAnchorsParticlesAndRelations) {
+  pipeline::Snapshot s = threeAnchors();
+  anchoring::TrackBelief belief;
+  belief.particle_count = 300;
+  belief.relations = {{"under", "ball-1", "cup-1", 0.91},
+                      {"occluded_by", "ball-1", "cup-1", 0.91},
+                      {"under", "ball-1", "cup-2", 0.02}};
+  s.anchors[1].belief = belief;
+  s.anchors[0].belief = belief;  // observed: a stale belief is not shown
+  AnchorTableModel model;
+  model.setSnapshot(s);
+  EXPECT_EQ(cell(model, 1, Column::kParticles), "300");
+  EXPECT_EQ(cell(model, 1, Column::kRelation),
+            "ball-1 under cup-1 0.91; ball-1 occluded_by cup-1 0.91");
+  EXPECT_EQ(cell(model, 0, Column::kParticles), "");
+  EXPECT_EQ(cell(model, 0, Column::kRelation), "");
+  EXPECT_EQ(cell(model, 2, Column::kRelation), "");
+  // The id cell carries the swatch every view draws the anchor in.
+  EXPECT_EQ(model.data(model.index(1, Column::kId), Qt::DecorationRole).value<QColor>(),
+            anchorColor("ball-1"));
 }
 
 TEST(AnchorTableModel, ColoursTheStateColumnOnly) {

@@ -4,8 +4,11 @@
 #include <QBrush>
 #include <QColor>
 #include <QString>
+#include <QStringList>
 
+#include <anchorlab/ui/anchor_palette.hpp>
 #include <anchorlab/ui/anchor_table_model.hpp>
+#include <anchorlab/ui/relation_texts.hpp>
 
 namespace anchorlab::ui {
 namespace {
@@ -103,8 +106,14 @@ QVariant AnchorTableModel::data(const QModelIndex& index, int role) const {
         return QBrush(stateColor(anchor.state));
       }
       return {};
+    case Qt::DecorationRole:
+      if (index.column() == kId) {
+        return anchorColor(anchor.id);  // the swatch of the anchor's colour in every view
+      }
+      return {};
     case Qt::TextAlignmentRole:
-      if (index.column() == kLastSeen || index.column() == kObservations) {
+      if (index.column() == kLastSeen || index.column() == kObservations ||
+          index.column() == kParticles) {
         return static_cast<int>(Qt::AlignRight | Qt::AlignVCenter);
       }
       return {};
@@ -137,9 +146,22 @@ QVariant AnchorTableModel::displayValue(const pipeline::AnchorSummary& anchor, i
       return formatPosition(anchor.position_m);
     case kObservations:
       return QString::number(static_cast<qulonglong>(anchor.observation_count));
+    case kParticles:
+      return anchor.state == anchoring::AnchorState::kTracked && anchor.belief
+                 ? QString::number(static_cast<qulonglong>(anchor.belief->particle_count))
+                 : QString();
+    case kRelation:
+      return relationText(anchor);
     default:
       return {};
   }
+}
+
+QString AnchorTableModel::relationText(const pipeline::AnchorSummary& anchor) {
+  if (anchor.state != anchoring::AnchorState::kTracked || !anchor.belief) {
+    return {};
+  }
+  return shownRelationTexts(*anchor.belief).join(QStringLiteral("; "));
 }
 
 QVariant AnchorTableModel::sortValue(const pipeline::AnchorSummary& anchor, int column) const {
@@ -153,6 +175,8 @@ QVariant AnchorTableModel::sortValue(const pipeline::AnchorSummary& anchor, int 
       return anchor.position_m.norm();
     case kObservations:
       return static_cast<qulonglong>(anchor.observation_count);
+    case kParticles:
+      return anchor.belief ? static_cast<qulonglong>(anchor.belief->particle_count) : 0ULL;
     default:
       return displayValue(anchor, column);
   }
@@ -178,6 +202,10 @@ QVariant AnchorTableModel::headerData(int section, Qt::Orientation orientation, 
         return tr("position (m)");
       case kObservations:
         return tr("observations");
+      case kParticles:
+        return tr("particles");
+      case kRelation:
+        return tr("believed relations");
       default:
         return {};
     }

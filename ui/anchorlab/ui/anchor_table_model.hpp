@@ -23,6 +23,8 @@ class AnchorTableModel : public QAbstractTableModel {
     kLastSeen,  ///< stream time of the last observation, seconds
     kPosition,  ///< "(x, y, z)" in metres; sorts by distance from the origin
     kObservations,
+    kParticles,  ///< particles behind a tracked anchor's belief, empty otherwise
+    kRelation,   ///< a tracked anchor's believed relations, "block-1 under cup-2 0.91; …"
     kColumnCount
   };
 
@@ -34,6 +36,10 @@ class AnchorTableModel : public QAbstractTableModel {
   void setSnapshot(const pipeline::Snapshot& snapshot);
   /// Removes every row.
   void clear();
+
+  /// The relations of a tracked `anchor` as the relation column shows them (shownRelationTexts
+  /// joined by "; "), e.g. "block-1 under cup-2 0.91"; empty when there are none.
+  static QString relationText(const pipeline::AnchorSummary& anchor);
 
   /// The anchor shown in `row`; `row` must be in [0, rowCount()).
   const pipeline::AnchorSummary& anchorAt(int row) const { return anchors_.at(row); }

@@ -1,37 +1,53 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
+#include <anchorlab/ui/pipeline_status.hpp>
+#include <anchorlab/ui/snapshot_history.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
+#include <anchorlab/ui/source_request.hpp>
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
-class QLineEdit;
-class QListWidget;
+class QMenu;
 class QSortFilterProxyModel;
 class QTableView;
 
 namespace anchorlab::ui {
 
 class AnchorTableModel;
+class CameraView;
 class ElidedLabel;
 class EventLogModel;
+class MapView;
+class QueryPanel;
 class ReplayController;
+class SceneView;
+class TimelineWidget;
 
-/// The main window: replay controls, the anchors of the newest snapshot and the event log.
-/// It only wires widgets to the controller and the models and delegates everything else.
+/// The monitoring window (DESIGN.md §2): the camera view in the middle; the top-down map, the
+/// 3-D view, the anchor table, the event log and the reasoner's query box in docks; the
+/// timeline under them; replay controls, view options and the pipeline's pace in the bars. It
+/// wires widgets to the controller and delegates everything else.
+///
+/// The views show one snapshot: the newest while the window follows the run, or one from the
+/// bounded history after the user stepped back or jumped to an event (the run pauses then;
+/// play or "Live" follows it again).
 ///
 /// Does not own `controller` (pass the window, or an object outliving it, as the controller's
 /// parent); the controller must outlive the window or be destroyed together with it.
 ///
-/// The actions are children named "play_action", "step_action", "restart_action" and the speed
-/// combo box "speed_box", so tests and scripts can find them with findChild().
+/// Actions, docks and widgets carry object names ("play_action", "step_back_action",
+/// "map_dock", "speed_box", …) so tests and scripts find them with findChild().
 ///
-/// Rendering is batched: the newest snapshot is applied to the anchor table and status bar at
-/// most every kRenderIntervalMs, while every snapshot's events go to the event log on arrival.
+/// Rendering is batched: the views take the newest snapshot at most every kRenderIntervalMs,
+/// while every snapshot's events go to the log and timeline on arrival.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -43,42 +59,105 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(ReplayController* controller, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// The model behind the anchor table (unsorted; the view sorts through a proxy).
+  /// Enables File ▸ Open: `scenario_names` are the shipped scenarios listed in the menu;
+  /// `factory` makes the source of a choice.
+  void setSourceFactory(SourceFactory factory, const QStringList& scenario_names);
+  /// Plays `request` instead of the current source. A source that cannot be made leaves the
+  /// current one playing and shows the one-line reason; returns whether it opened.
+  bool openSource(const SourceRequest& request);
+  /// The last source opened from the menu (settings), if any.
+  static bool lastSource(SourceRequest& request);
+
+  /// Restores the dock layout, window geometry and view options saved at the last close.
+  void restoreSettings();
+  /// Saves them (also done on close).
+  void saveSettings() const;
+
+  /// Once a snapshot at stream time ≥ `after_s` has been shown (or the input ended before),
+  /// saves the whole window to `path` (PNG) and emits screenshotTaken.
+  void scheduleScreenshot(const QString& path, double after_s);
+  /// Saves the anchors of the shown snapshot to `path` (resources/schemas/anchors.schema.json);
+  /// false (with the reason in errorText()) when there is none or the file cannot be written.
+  bool exportAnchors(const QString& path);
+
   AnchorTableModel* anchorTableModel() const { return anchor_model_; }
-  /// The model behind the event log.
   EventLogModel* eventLogModel() const { return event_model_; }
-  /// Full text of the status bar's matcher label, "Matcher: <description>" (the label shows it
-  /// elided when the window is narrow).
+  CameraView* cameraView() const { return camera_view_; }
+  MapView* mapView() const { return map_view_; }
+  SceneView* sceneView() const { return scene_view_; }
+  TimelineWidget* timeline() const { return timeline_; }
+  const SnapshotHistory& history() const { return history_; }
+
+  /// Full text of the status bar's matcher label, "Matcher: <description>".
   QString matcherLabelText() const;
-  /// Text of the status bar's frame label, "Frame i / N" (i frames of N processed).
+  /// Text of the status bar's frame label, "Frame i / N" (the shown frame is the i-th of N).
   QString frameLabelText() const;
   /// Text of the status bar's time label, "t = 1.234 s".
   QString timeLabelText() const;
-  /// The last failure reported by the controller, empty if none.
+  /// Text of the status bar's pace label, "render 4.1 · … ms · 14.8 fps".
+  QString paceLabelText() const;
+  /// The last failure reported by the controller or a source that did not open, empty if none.
   QString errorText() const { return error_text_; }
-  /// The query box ("query_box") asks the reasoner its goal after every frame; these are the
-  /// answers last shown, each "0.910  under(block-1,cup-2)", or the error.
+  /// The query box's answers last shown, each "0.910  under(block-1,cup-2)", and its error.
   QStringList queryAnswers() const;
   QString queryError() const;
 
-  /// The newest snapshot received (applied or about to be), or null before the first.
+  /// The newest snapshot received, or null before the first.
   const SnapshotPtr& latestSnapshot() const { return latest_; }
+  /// The snapshot the views show (the newest, or one from the history), null before the first.
+  const SnapshotPtr& shownSnapshot() const { return shown_; }
+  /// Whether the views follow the newest snapshot.
+  bool followsLive() const { return following_; }
+  /// The anchor highlighted in every view, empty if none.
+  QString selectedAnchor() const { return selected_anchor_; }
+
+ public slots:
+  /// Pauses and shows `frame` from the history (the nearest kept frame before it if it is no
+  /// longer kept).
+  void showFrame(std::size_t frame);
+  /// One frame back in the history.
+  void stepBack();
+  /// Follows the newest snapshot again.
+  void showLive();
+  /// Asks the reasoner `goal` after every frame, through the query box (empty: stop).
+  void askQuery(const QString& goal);
+  /// Highlights `anchor_id` in every view and selects its table row (empty: none).
+  void selectAnchor(const QString& anchor_id);
+
+ signals:
+  /// scheduleScreenshot() saved the window (`ok`) or failed.
+  void screenshotTaken(QString path, bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createActions();
-  void createCentralWidgets();
+  void createViewMenu();
+  void createViews();
   void createStatusBar();
   void connectController();
+  QDockWidget* addDock(const QString& title, const QString& name, QWidget* content,
+                       Qt::DockWidgetArea area);
 
   void onSnapshot(const SnapshotPtr& snapshot);
   void render();
+  void showInViews(const SnapshotPtr& snapshot);
   void onPlayingChanged(bool playing);
   void onFinished();
   void onFailed(const QString& message);
   void onRestart();
+  void onStep();
   void togglePlay();
+  void toggleFreeze();
+  void resetViews();
+  void clearViews();
+  void showError(const QString& message);
+  void saveViewImage(QWidget* view, const QString& what);
+  void chooseExportFile();
+  void showShortcuts();
   void showAbout();
-  void onQueryAnswered(const QString& goal, const QStringList& answers, const QString& error);
+  void takeScheduledScreenshot();
 
   ReplayController* controller_;
   AnchorTableModel* anchor_model_ = nullptr;
@@ -86,23 +165,45 @@ class MainWindow : public QMainWindow {
   QSortFilterProxyModel* anchor_proxy_ = nullptr;
   QTableView* anchor_view_ = nullptr;
   QTableView* event_view_ = nullptr;
-  QLineEdit* query_box_ = nullptr;
-  QListWidget* query_answers_ = nullptr;
-  QLabel* query_error_ = nullptr;
+  CameraView* camera_view_ = nullptr;
+  MapView* map_view_ = nullptr;
+  SceneView* scene_view_ = nullptr;
+  TimelineWidget* timeline_ = nullptr;
+  QueryPanel* query_panel_ = nullptr;
   QLabel* error_label_ = nullptr;
   ElidedLabel* matcher_label_ = nullptr;
+  QLabel* pace_label_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* time_label_ = nullptr;
   QAction* play_action_ = nullptr;
   QAction* step_action_ = nullptr;
+  QAction* step_back_action_ = nullptr;
+  QAction* live_action_ = nullptr;
   QAction* restart_action_ = nullptr;
+  QAction* freeze_action_ = nullptr;
+  QAction* reset_view_action_ = nullptr;
+  QAction* depth_action_ = nullptr;
+  QAction* particles_action_ = nullptr;
+  QAction* trails_action_ = nullptr;
+  QAction* cloud_action_ = nullptr;
+  QMenu* open_menu_ = nullptr;
   QComboBox* speed_box_ = nullptr;
 
+  SourceFactory source_factory_;
+  SnapshotHistory history_;
+  PipelineStatus pace_;
+  QElapsedTimer wall_clock_;
   QTimer render_timer_;
   SnapshotPtr latest_;
+  SnapshotPtr shown_;
+  bool following_ = true;
   bool rendered_latest_ = true;
   bool follow_log_ = true;
+  bool finished_ = false;
+  QString selected_anchor_;
   QString error_text_;
+  QString screenshot_path_;
+  double screenshot_after_s_ = 0.0;
 };
 
 }  // namespace anchorlab::ui

@@ -26,6 +26,8 @@ class ReplayWorker : public QObject {
         params_(std::move(params)),
         matcher_(std::move(matcher)),
         speed_(speed) {
+    // The window's views show the frame's images, cloud and outlines.
+    source_->setFrameViews(true);
     resetSystem();
     timer_.setSingleShot(true);
     // Coarse timers may fire up to 5 % late, which would drift noticeably against stream time.
@@ -62,6 +64,14 @@ class ReplayWorker : public QObject {
       restartClock(runner_->nextTime());
       timer_.start(0);
     }
+  }
+
+  /// Plays `source` from its first frame instead, with new anchors; keeps playing if it was.
+  void replaceSource(std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> source,
+                     quint64 generation) {
+    source_ = std::move(*source);
+    source_->setFrameViews(true);
+    restart(generation);
   }
 
   /// Each run (and each restart) gets a fresh reasoner from `factory`, made on this thread
@@ -207,7 +217,10 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
                                    anchoring::AnchoringSystem::Params params,
                                    std::shared_ptr<const anchoring::Matcher> matcher, double speed,
                                    QObject* parent)
-    : QObject(parent), speed_(speed), frame_count_(source ? source->frameCount() : 0) {
+    : QObject(parent),
+      speed_(speed),
+      frame_count_(source ? source->frameCount() : 0),
+      source_name_(source ? source->name() : std::string()) {
   if (!matcher) {
     throw std::invalid_argument("ReplayController: matcher must not be null");
   }
@@ -284,6 +297,21 @@ void ReplayController::restart() {
   ++generation_;
   QMetaObject::invokeMethod(
       worker_, [w = worker_, g = generation_] { w->restart(g); }, Qt::QueuedConnection);
+}
+
+void ReplayController::setSource(std::unique_ptr<pipeline::PerceptSource> source) {
+  if (!source) {
+    throw std::invalid_argument("ReplayController::setSource: source must not be null");
+  }
+  ++generation_;
+  frame_count_ = source->frameCount();
+  source_name_ = source->name();
+  // invokeMethod copies its functor, so the source travels in a shared holder.
+  auto holder = std::make_shared<std::unique_ptr<pipeline::PerceptSource>>(std::move(source));
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, holder, g = generation_] { w->replaceSource(holder, g); },
+      Qt::QueuedConnection);
+  emit sourceChanged(QString::fromStdString(source_name_));
 }
 
 void ReplayController::setSpeed(double speed) {

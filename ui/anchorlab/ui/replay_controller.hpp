@@ -55,6 +55,10 @@ class ReplayController : public QObject {
   /// through queryAnswered; an empty goal stops asking.
   void setQuery(const QString& goal);
 
+  /// Plays `source` (not null) from its first frame instead of the current one, with new
+  /// anchors, like restart(); reports of the old source still queued are dropped.
+  void setSource(std::unique_ptr<anchorlab::pipeline::PerceptSource> source);
+
   ReplayController(const ReplayController&) = delete;
   ReplayController& operator=(const ReplayController&) = delete;
 
@@ -64,6 +68,8 @@ class ReplayController : public QObject {
   double speed() const { return speed_; }
   /// Frames in the source (0 when unknown).
   std::size_t frameCount() const { return frame_count_; }
+  /// PerceptSource::name() of the source in use.
+  const std::string& sourceName() const { return source_name_; }
   /// Matcher::description() of the matcher in use.
   const std::string& matcherDescription() const { return matcher_description_; }
 
@@ -80,6 +86,8 @@ class ReplayController : public QObject {
   void setSpeed(double speed);
 
  signals:
+  /// setSource() replaced the source; `name` is the new one's.
+  void sourceChanged(QString name);
   /// One frame was processed. Snapshots arrive in frame order.
   void snapshotReady(std::shared_ptr<const anchorlab::pipeline::Snapshot> snapshot);
   /// The last frame of the source was processed.
@@ -104,6 +112,7 @@ class ReplayController : public QObject {
   double speed_ = 1.0;
   std::size_t frame_count_ = 0;
   std::string matcher_description_;
+  std::string source_name_;
 };
 
 }  // namespace anchorlab::ui

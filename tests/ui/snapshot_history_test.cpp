@@ -1,0 +1,91 @@
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <anchorlab/ui/snapshot_history.hpp>
+
+namespace anchorlab::ui {
+namespace {
+
+/// A snapshot of `frame` with a 100 × 100 colour image (30 000 bytes of view), and an event
+/// when `with_event`.
+SnapshotPtr snapshotOf(std::size_t frame, bool with_event = false) {
+  auto snapshot = std::make_shared<pipeline::Snapshot>();
+  snapshot->frame = frame;
+  snapshot->time_s = 0.1 * static_cast<double>(frame);
+  auto view = std::make_shared<pipeline::FrameView>();
+  view->bgr = cv::Mat(100, 100, CV_8UC3, cv::Scalar(1, 2, 3));
+  snapshot->view = view;
+  if (with_event) {
+    snapshot->events.emplace_back();
+  }
+  return snapshot;
+}
+
+TEST(SnapshotHistory, FindsKeptFramesAndTheNearestEarlierOne) {
+  SnapshotHistory history;
+  for (std::size_t frame : {0, 1, 2, 5}) {
+    history.add(snapshotOf(frame));
+  }
+  EXPECT_EQ(history.size(), 4u);
+  EXPECT_EQ(history.firstFrame(), 0u);
+  EXPECT_EQ(history.lastFrame(), 5u);
+  ASSERT_NE(history.find(2), nullptr);
+  EXPECT_EQ(history.find(2)->frame, 2u);
+  EXPECT_EQ(history.find(3), nullptr);
+  ASSERT_NE(history.atOrBefore(4), nullptr);
+  EXPECT_EQ(history.atOrBefore(4)->frame, 2u);
+  EXPECT_EQ(history.atOrBefore(99)->frame, 5u);
+}
+
+TEST(SnapshotHistory, KeepsAtMostMaxFramesDroppingTheOldest) {
+  SnapshotHistory history(3);
+  for (std::size_t frame = 0; frame < 10; ++frame) {
+    history.add(snapshotOf(frame));
+  }
+  EXPECT_EQ(history.size(), 3u);
+  EXPECT_EQ(history.firstFrame(), 7u);
+  EXPECT_EQ(history.find(6), nullptr);
+  EXPECT_EQ(history.atOrBefore(6), nullptr);
+  EXPECT_EQ(history.viewBytes(), 3u * 30000u);
+}
+
+TEST(SnapshotHistory, OverTheViewBudgetOldFramesLoseTheirImagesEventFramesLast) {
+  // Room for three views: of ten frames, the two with events and the newest keep theirs.
+  SnapshotHistory history(100, 3 * 30000);
+  for (std::size_t frame = 0; frame < 10; ++frame) {
+    history.add(snapshotOf(frame, frame == 2 || frame == 6));
+  }
+  EXPECT_EQ(history.size(), 10u);
+  EXPECT_LE(history.viewBytes(), 3u * 30000u);
+  EXPECT_NE(history.find(2)->view, nullptr);
+  EXPECT_NE(history.find(6)->view, nullptr);
+  EXPECT_NE(history.find(9)->view, nullptr);
+  EXPECT_EQ(history.find(5)->view, nullptr);
+  // Frames without views keep everything else.
+  EXPECT_EQ(history.find(5)->frame, 5u);
+  EXPECT_DOUBLE_EQ(history.find(5)->time_s, 0.5);
+
+  // Once event frames exceed the budget too, the oldest of them go.
+  for (std::size_t frame = 10; frame < 14; ++frame) {
+    history.add(snapshotOf(frame, true));
+  }
+  EXPECT_LE(history.viewBytes(), 3u * 30000u);
+  EXPECT_EQ(history.find(2)->view, nullptr);
+  EXPECT_NE(history.find(13)->view, nullptr);
+}
+
+TEST(SnapshotHistory, AnEarlierFrameStartsOver) {
+  SnapshotHistory history;
+  for (std::size_t frame = 0; frame < 5; ++frame) {
+    history.add(snapshotOf(frame));
+  }
+  history.add(snapshotOf(0));  // a restart
+  EXPECT_EQ(history.size(), 1u);
+  EXPECT_EQ(history.viewBytes(), 30000u);
+  history.add(nullptr);
+  EXPECT_EQ(history.size(), 1u);
+}
+
+}  // namespace
+}  // namespace anchorlab::ui

@@ -1,0 +1,430 @@
+// The main window's behaviour as snapshots arrive and the user navigates: the history, the
+// views, freeze, sources, screenshots, export and settings (construction is in
+// main_window.cpp).
+
+#include <exception>
+#include <fstream>
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QMenu>
+#include <QSignalBlocker>
+#include <QSortFilterProxyModel>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTableView>
+#include <QTimer>
+
+#include <anchorlab/pipeline/anchor_json.hpp>
+#include <anchorlab/ui/anchor_table_model.hpp>
+#include <anchorlab/ui/anchor_trails.hpp>
+#include <anchorlab/ui/camera_view.hpp>
+#include <anchorlab/ui/elided_label.hpp>
+#include <anchorlab/ui/event_log_model.hpp>
+#include <anchorlab/ui/main_window.hpp>
+#include <anchorlab/ui/map_view.hpp>
+#include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/scene_builder.hpp>
+#include <anchorlab/ui/scene_view.hpp>
+#include <anchorlab/ui/timeline_widget.hpp>
+#include <anchorlab/ui/window_settings.hpp>
+
+namespace anchorlab::ui {
+
+void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
+  if (!snapshot) {
+    return;
+  }
+  // Events and history of every frame; the views only for the newest, on the render timer.
+  history_.add(snapshot);
+  event_model_->appendEvents(snapshot->events);
+  timeline_->addEvents(snapshot->events);
+  timeline_->setHeadFrame(snapshot->frame);
+  timeline_->setAvailableFrames(history_.firstFrame(), history_.lastFrame());
+  pace_.frameArrived(wall_clock_.elapsed());
+  latest_ = snapshot;
+  rendered_latest_ = false;
+  if (!render_timer_.isActive()) {
+    render_timer_.start();
+  }
+}
+
+void MainWindow::render() {
+  if (follow_log_) {
+    event_view_->scrollToBottom();
+  }
+  if (!latest_ || rendered_latest_) {
+    return;
+  }
+  rendered_latest_ = true;
+  if (following_) {
+    showInViews(latest_);
+  }
+  if (!screenshot_path_.isEmpty() && (latest_->time_s >= screenshot_after_s_ || finished_)) {
+    // After this render has painted: a zero timer runs once the event loop has drawn it.
+    QTimer::singleShot(0, this, &MainWindow::takeScheduledScreenshot);
+  }
+}
+
+void MainWindow::showInViews(const SnapshotPtr& snapshot) {
+  shown_ = snapshot;
+  if (!snapshot) {
+    return;
+  }
+  const pipeline::Snapshot& s = *snapshot;
+  // Trails of the frames up to the shown one, so stepping back shows where anchors were then.
+  AnchorTrails trails;
+  const std::size_t first =
+      s.frame >= AnchorTrails::kDefaultLength ? s.frame - AnchorTrails::kDefaultLength + 1 : 0;
+  for (std::size_t frame = first; frame < s.frame; ++frame) {
+    if (const SnapshotPtr earlier = history_.find(frame)) {
+      trails.add(*earlier);
+    }
+  }
+  trails.add(s);
+
+  anchor_model_->setSnapshot(s);
+  anchor_view_->resizeColumnsToContents();
+  camera_view_->setShowDepth(depth_action_->isChecked());
+  camera_view_->showSnapshot(snapshot);
+  map_view_->setShowParticles(particles_action_->isChecked());
+  map_view_->setShowTrails(trails_action_->isChecked());
+  map_view_->showSnapshot(snapshot, trails);
+  SceneBuilder::Options options;
+  options.show_cloud = cloud_action_->isChecked();
+  options.show_particles = particles_action_->isChecked();
+  options.show_trails = trails_action_->isChecked();
+  scene_view_->setOptions(options);
+  scene_view_->showSnapshot(snapshot, trails);
+  timeline_->setCurrentFrame(s.frame);
+
+  matcher_label_->setFullText(tr("Matcher: %1").arg(QString::fromStdString(s.matcher)));
+  const std::size_t total = s.frame_total > 0 ? s.frame_total : controller_->frameCount();
+  frame_label_->setText(tr("Frame %1 / %2").arg(s.frame + 1).arg(total));
+  time_label_->setText(tr("t = %1 s").arg(s.time_s, 0, 'f', 3));
+  QString pace = PipelineStatus::stageTimesText(s);
+  if (following_ && pace_.framesPerSecond() > 0.0) {
+    pace += tr(" · %1 fps").arg(pace_.framesPerSecond(), 0, 'f', 1);
+  } else if (!following_) {
+    pace += tr(" · history");
+  }
+  pace_label_->setText(pace);
+  live_action_->setEnabled(!following_);
+  // At the end of the input, stepping forward only makes sense through the history.
+  step_action_->setEnabled(!(finished_ && following_) && error_text_.isEmpty());
+}
+
+void MainWindow::showFrame(std::size_t frame) {
+  if (history_.empty()) {
+    return;
+  }
+  controller_->pause();
+  following_ = false;
+  SnapshotPtr snapshot = history_.atOrBefore(frame);
+  if (!snapshot) {
+    snapshot = history_.find(history_.firstFrame());
+  }
+  showInViews(snapshot);
+  statusBar()->showMessage(
+      tr("Showing frame %1 from the history (End or Play returns to the newest)")
+          .arg(snapshot->frame + 1));
+}
+
+void MainWindow::stepBack() {
+  if (!shown_ || shown_->frame <= history_.firstFrame()) {
+    return;
+  }
+  showFrame(shown_->frame - 1);
+}
+
+void MainWindow::showLive() {
+  following_ = true;
+  statusBar()->clearMessage();
+  showInViews(latest_);
+}
+
+void MainWindow::onStep() {
+  if (!following_ && shown_ && latest_ && shown_->frame < latest_->frame) {
+    // Forward through the history first; at its newest frame, the views follow the run again.
+    const SnapshotPtr next = history_.find(shown_->frame + 1);
+    if (next && next->frame < latest_->frame) {
+      showFrame(next->frame);
+      return;
+    }
+    showLive();
+    return;
+  }
+  following_ = true;
+  controller_->step();
+}
+
+void MainWindow::selectAnchor(const QString& anchor_id) {
+  selected_anchor_ = anchor_id;
+  camera_view_->setHighlightedAnchor(anchor_id);
+  map_view_->setHighlightedAnchor(anchor_id);
+  scene_view_->setHighlightedAnchor(anchor_id);
+  for (int row = 0; row < anchor_model_->rowCount(); ++row) {
+    if (QString::fromStdString(anchor_model_->anchorAt(row).id) == anchor_id) {
+      const QModelIndex index = anchor_proxy_->mapFromSource(anchor_model_->index(row, 0));
+      const QSignalBlocker blocker(anchor_view_->selectionModel());
+      anchor_view_->selectionModel()->setCurrentIndex(
+          index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+      anchor_view_->scrollTo(index);
+      return;
+    }
+  }
+  anchor_view_->clearSelection();
+}
+
+void MainWindow::onPlayingChanged(bool playing) {
+  const QSignalBlocker blocker(play_action_);
+  play_action_->setChecked(playing);
+  play_action_->setText(playing ? tr("Pause") : tr("Play"));
+  play_action_->setIcon(
+      style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void MainWindow::togglePlay() {
+  // The check mark follows the controller's report (onPlayingChanged), not the click.
+  const bool playing = controller_->isPlaying();
+  {
+    const QSignalBlocker blocker(play_action_);
+    play_action_->setChecked(playing);
+  }
+  if (playing) {
+    controller_->pause();
+    return;
+  }
+  if (freeze_action_->isChecked()) {
+    freeze_action_->setChecked(false);
+  }
+  showLive();
+  controller_->play();
+}
+
+void MainWindow::toggleFreeze() {
+  if (freeze_action_->isChecked()) {
+    controller_->pause();
+    statusBar()->showMessage(
+        tr("Frozen: the source is paused on this frame (Esc or Space "
+           "resumes)"));
+  } else {
+    statusBar()->clearMessage();
+    showLive();
+    controller_->play();
+  }
+}
+
+void MainWindow::resetViews() {
+  map_view_->resetView();
+  scene_view_->resetView();
+}
+
+void MainWindow::onFinished() {
+  finished_ = true;
+  play_action_->setEnabled(false);
+  step_action_->setEnabled(!following_);
+  statusBar()->showMessage(tr("End of the sequence (Ctrl+R restarts)"));
+  if (!screenshot_path_.isEmpty()) {
+    rendered_latest_ = false;
+    render();
+  }
+}
+
+void MainWindow::showError(const QString& message) {
+  error_text_ = message;
+  error_label_->setText(message);
+  error_label_->show();
+}
+
+void MainWindow::onFailed(const QString& message) {
+  // Never a modal dialog: the failure stays visible without blocking anything (or any test).
+  play_action_->setEnabled(false);
+  step_action_->setEnabled(false);
+  statusBar()->showMessage(tr("Replay failed: %1").arg(message));
+  showError(tr("Replay failed: %1 (Restart with Ctrl+R)").arg(message));
+  error_text_ = message;
+}
+
+void MainWindow::clearViews() {
+  // The controller drops the old run's pending snapshots, so the views can start empty now.
+  render_timer_.stop();
+  latest_.reset();
+  shown_.reset();
+  following_ = true;
+  finished_ = false;
+  rendered_latest_ = true;
+  history_.clear();
+  pace_.clear();
+  anchor_model_->clear();
+  event_model_->clear();
+  timeline_->clear();
+  timeline_->setFrameCount(controller_->frameCount());
+  camera_view_->showSnapshot(nullptr);
+  map_view_->showSnapshot(nullptr, AnchorTrails());
+  scene_view_->showSnapshot(nullptr, AnchorTrails());
+  error_text_.clear();
+  error_label_->hide();
+  statusBar()->clearMessage();
+  play_action_->setEnabled(true);
+  step_action_->setEnabled(true);
+  frame_label_->setText(tr("Frame 0 / %1").arg(controller_->frameCount()));
+  time_label_->setText(tr("t = %1 s").arg(0.0, 0, 'f', 3));
+  pace_label_->clear();
+}
+
+void MainWindow::onRestart() {
+  controller_->restart();
+  clearViews();
+}
+
+void MainWindow::setSourceFactory(SourceFactory factory, const QStringList& scenario_names) {
+  source_factory_ = std::move(factory);
+  open_menu_->clear();
+  open_menu_->setEnabled(static_cast<bool>(source_factory_));
+  SourceRequest last;
+  if (lastSource(last)) {
+    open_menu_->addAction(tr("Reopen %1").arg(last.value), this,
+                          [this, last] { openSource(last); });
+    open_menu_->addSeparator();
+  }
+  for (const QString& name : scenario_names) {
+    open_menu_->addAction(tr("Scenario %1").arg(name), this, [this, name] {
+      openSource({SourceRequest::Kind::kScenario, name});
+    });
+  }
+  open_menu_->addSeparator();
+  const auto pick = [this](SourceRequest::Kind kind, const QString& title, const QString& filter) {
+    const QString path = kind == SourceRequest::Kind::kSequence
+                             ? QFileDialog::getExistingDirectory(this, title)
+                             : QFileDialog::getOpenFileName(this, title, QString(), filter);
+    if (!path.isEmpty()) {
+      openSource({kind, path});
+    }
+  };
+  open_menu_->addAction(tr("Scenario file…"), this, [pick, this] {
+    pick(SourceRequest::Kind::kScenarioFile, tr("Open a scenario"), tr("Scenarios (*.json)"));
+  });
+  open_menu_->addAction(tr("Recorded sequence…"), this, [pick, this] {
+    pick(SourceRequest::Kind::kSequence, tr("Open a recorded sequence directory"), {});
+  });
+  open_menu_->addAction(tr("Percept file…"), this, [pick, this] {
+    pick(SourceRequest::Kind::kPercepts, tr("Open a percept file"),
+         tr("Percepts (*.jsonl *.json)"));
+  });
+}
+
+bool MainWindow::openSource(const SourceRequest& request) {
+  if (!source_factory_) {
+    return false;
+  }
+  std::unique_ptr<pipeline::PerceptSource> source;
+  try {
+    source = source_factory_(request);
+  } catch (const std::exception& e) {
+    // The current source goes on; the reason stays visible without a dialog.
+    showError(tr("Could not open %1: %2").arg(request.value, QString::fromUtf8(e.what())));
+    return false;
+  }
+  controller_->setSource(std::move(source));
+  clearViews();
+  setWindowTitle(tr("anchorlab — %1").arg(QString::fromStdString(controller_->sourceName())));
+  WindowSettings::saveLastSource(request.toString());
+  return true;
+}
+
+bool MainWindow::lastSource(SourceRequest& request) {
+  return SourceRequest::fromString(WindowSettings::load().last_source, request);
+}
+
+void MainWindow::scheduleScreenshot(const QString& path, double after_s) {
+  screenshot_path_ = path;
+  screenshot_after_s_ = after_s;
+}
+
+void MainWindow::takeScheduledScreenshot() {
+  if (screenshot_path_.isEmpty()) {
+    return;
+  }
+  const QString path = screenshot_path_;
+  screenshot_path_.clear();
+  controller_->pause();
+  const bool ok = grab().save(path, "PNG");
+  emit screenshotTaken(path, ok);
+}
+
+void MainWindow::saveViewImage(QWidget* view, const QString& what) {
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save the %1 as").arg(what),
+                                   QStringLiteral("anchorlab.png"), tr("PNG images (*.png)"));
+  if (path.isEmpty()) {
+    return;
+  }
+  const QImage image = view == scene_view_ ? scene_view_->grabImage() : view->grab().toImage();
+  if (!image.save(path, "PNG")) {
+    showError(tr("Could not write %1").arg(path));
+  } else {
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  }
+}
+
+bool MainWindow::exportAnchors(const QString& path) {
+  if (!shown_) {
+    showError(tr("Nothing to export yet: no frame has been processed"));
+    return false;
+  }
+  const std::string text = pipeline::snapshotAnchorsJson(*shown_).dump(2) + "\n";
+  std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) {
+    showError(tr("Could not write %1").arg(path));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1 anchors to %2").arg(shown_->anchors.size()).arg(path),
+                           5000);
+  return true;
+}
+
+void MainWindow::chooseExportFile() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export the anchors as"), QStringLiteral("anchors.json"), tr("JSON (*.json)"));
+  if (!path.isEmpty()) {
+    exportAnchors(path);
+  }
+}
+
+void MainWindow::restoreSettings() {
+  const WindowSettings settings = WindowSettings::load();
+  if (!settings.geometry.isEmpty()) {
+    restoreGeometry(settings.geometry);
+  }
+  if (!settings.dock_state.isEmpty()) {
+    restoreState(settings.dock_state);
+  }
+  depth_action_->setChecked(settings.show_depth);
+  particles_action_->setChecked(settings.show_particles);
+  trails_action_->setChecked(settings.show_trails);
+  cloud_action_->setChecked(settings.show_cloud);
+}
+
+void MainWindow::saveSettings() const {
+  WindowSettings settings = WindowSettings::load();
+  settings.geometry = saveGeometry();
+  settings.dock_state = saveState();
+  settings.show_depth = depth_action_->isChecked();
+  settings.show_particles = particles_action_->isChecked();
+  settings.show_trails = trails_action_->isChecked();
+  settings.show_cloud = cloud_action_->isChecked();
+  settings.save();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace anchorlab::ui

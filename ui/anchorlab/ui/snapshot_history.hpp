@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstddef>
+#include <deque>
+
+#include <anchorlab/ui/snapshot_types.hpp>
+
+namespace anchorlab::ui {
+
+/// The recent snapshots of a run, so the window can step back and jump to an event's frame.
+///
+/// Bounded twice: at most `max_frames` snapshots, and at most `max_view_bytes` of frame views
+/// (images and clouds, about 2 MB a frame at 512 × 424). Over the view budget, the oldest frames
+/// lose their views first — frames with events last, so the frames a user jumps to from the
+/// event log keep their images longest — and keep anchors, beliefs and events.
+class SnapshotHistory {
+ public:
+  static constexpr std::size_t kDefaultMaxFrames = 20000;
+  static constexpr std::size_t kDefaultMaxViewBytes = std::size_t{768} << 20;
+
+  explicit SnapshotHistory(std::size_t max_frames = kDefaultMaxFrames,
+                           std::size_t max_view_bytes = kDefaultMaxViewBytes);
+
+  /// Appends `snapshot`. One whose frame is not after the newest (a restart, a new source)
+  /// starts the history over. Null is ignored.
+  void add(const SnapshotPtr& snapshot);
+  void clear();
+
+  /// The snapshot of `frame`, or null when it is not (or no longer) kept.
+  SnapshotPtr find(std::size_t frame) const;
+  /// The newest kept snapshot at or before `frame`, null if none.
+  SnapshotPtr atOrBefore(std::size_t frame) const;
+  bool empty() const { return snapshots_.empty(); }
+  std::size_t size() const { return snapshots_.size(); }
+  /// Frame numbers of the oldest and newest snapshot kept; 0 when empty.
+  std::size_t firstFrame() const;
+  std::size_t lastFrame() const;
+  /// Bytes of the frame views kept.
+  std::size_t viewBytes() const { return view_bytes_; }
+
+  /// The memory a snapshot's view takes, bytes (0 without one).
+  static std::size_t viewBytesOf(const pipeline::Snapshot& snapshot);
+
+ private:
+  void enforceViewBudget();
+
+  std::size_t max_frames_;
+  std::size_t max_view_bytes_;
+  std::size_t view_bytes_ = 0;
+  /// Oldest first, frames strictly increasing.
+  std::deque<SnapshotPtr> snapshots_;
+};
+
+}  // namespace anchorlab::ui
