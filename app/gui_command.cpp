@@ -57,6 +57,10 @@ void configureParser(QCommandLineParser& parser) {
                     "Play, save the whole window to FILE (PNG) once --after SECONDS of stream "
                     "time have been shown, and quit (works offscreen, with the 3-D stand-in).",
                     "FILE"});
+  parser.addOption({"export-anchors",
+                    "With --screenshot: also save the anchors of the frame shown to FILE (JSON, "
+                    "resources/schemas/anchors.schema.json).",
+                    "FILE"});
   parser.addOption({"query",
                     "Fill the window's query box with GOAL (e.g. 'under(block-1, C)'), asked "
                     "after every frame.",
@@ -176,6 +180,10 @@ int guiCommand(int argc, char** argv) {
         return 2;
       }
     }
+    if (parser.isSet("export-anchors") && !parser.isSet("screenshot")) {
+      std::fprintf(stderr, "anchorlab: --export-anchors goes with --screenshot\n");
+      return 2;
+    }
     std::optional<std::uint64_t> seed;
     if (parser.isSet("seed")) {
       seed = parser.value("seed").toULongLong();  // checked by loadCommonInputs
@@ -193,17 +201,26 @@ int guiCommand(int argc, char** argv) {
     int exit_code = 0;
     if (parser.isSet("screenshot")) {
       window.scheduleScreenshot(parser.value("screenshot"), screenshot_after_s);
-      QObject::connect(&window, &ui::MainWindow::screenshotTaken, &application,
-                       [&exit_code](const QString& path, bool ok) {
-                         if (ok) {
-                           std::printf("anchorlab: saved the window to %s\n", qPrintable(path));
-                         } else {
-                           std::fprintf(stderr, "anchorlab: could not write %s\n",
-                                        qPrintable(path));
-                           exit_code = 1;
-                         }
-                         QCoreApplication::quit();
-                       });
+      const QString anchors_path = parser.value("export-anchors");
+      QObject::connect(
+          &window, &ui::MainWindow::screenshotTaken, &application,
+          [&exit_code, &window, anchors_path](const QString& path, bool ok) {
+            if (ok) {
+              std::printf("anchorlab: saved the window to %s\n", qPrintable(path));
+            } else {
+              std::fprintf(stderr, "anchorlab: could not write %s\n", qPrintable(path));
+              exit_code = 1;
+            }
+            if (!anchors_path.isEmpty()) {
+              if (window.exportAnchors(anchors_path)) {
+                std::printf("anchorlab: saved the anchors to %s\n", qPrintable(anchors_path));
+              } else {
+                std::fprintf(stderr, "anchorlab: %s\n", qPrintable(window.errorText()));
+                exit_code = 1;
+              }
+            }
+            QCoreApplication::quit();
+          });
     }
     if (parser.isSet("exit-at-end")) {
       // Queued, so the window takes in the last snapshot before the event loop ends.

@@ -49,8 +49,10 @@ QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 timeout 120 "$anchorlab" --s
 check "offscreen window plays to the end and exits 0" [ $? -eq 0 ]
 
 # --screenshot plays until --after seconds of stream time, saves the whole window and quits.
-QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 timeout 300 "$anchorlab" --scenario shell-game --perception oracle --speed 0 --screenshot "$work/window.png" --after 3 >"$work/shot.out" 2>&1
+QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 timeout 300 "$anchorlab" --scenario shell-game --perception oracle --speed 0 --screenshot "$work/window.png" --after 3 --export-anchors "$work/anchors.json" >"$work/shot.out" 2>&1
 check "--screenshot exits 0" [ $? -eq 0 ]
+check "--export-anchors matches its schema" validate anchors.schema.json "$work/anchors.json"
+check "--export-anchors: the block tracked at 3 s" grep -q '"state": "tracked"' "$work/anchors.json"
 check "--screenshot says where" contains "$work/shot.out" "saved the window to $work/window.png"
 check "--screenshot writes a PNG" sh -c "head -c 8 '$work/window.png' | od -An -c | grep -q 'P   N   G'"
 QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 "$anchorlab" --after 3 >/dev/null 2>"$work/after.err"

@@ -7,7 +7,29 @@ import os
 import sys
 
 import jsonschema
-from referencing import Registry, Resource
+
+
+def inline_defs(schema, store):
+    """`schema` with every "ID#/$defs/NAME" reference to another schema of `store` turned into
+    "#/$defs/NAME", and that schema's $defs copied in."""
+    defs = dict(schema.get("$defs", {}))
+
+    def rewrite(node):
+        if isinstance(node, dict):
+            ref = node.get("$ref")
+            if isinstance(ref, str) and "#" in ref and ref.split("#", 1)[0] in store:
+                uri, fragment = ref.split("#", 1)
+                for name, definition in store[uri].get("$defs", {}).items():
+                    defs.setdefault(name, definition)
+                node = dict(node, **{"$ref": "#" + fragment})
+            return {key: rewrite(value) for key, value in node.items()}
+        if isinstance(node, list):
+            return [rewrite(value) for value in node]
+        return node
+
+    inlined = rewrite(schema)
+    inlined["$defs"] = defs
+    return inlined
 
 
 def main(argv):
@@ -21,13 +43,19 @@ def main(argv):
     jsonschema.Draft202012Validator.check_schema(schema)
     # Schemas refer to each other by $id (e.g. anchors → run-report's anchor): register the
     # schemas next to this one.
-    resources = []
+    store = {}
     for other in glob.glob(os.path.join(os.path.dirname(os.path.abspath(args[0])), "*.schema.json")):
         with open(other) as f:
             contents = json.load(f)
         if "$id" in contents:
-            resources.append((contents["$id"], Resource.from_contents(contents)))
-    validator = jsonschema.Draft202012Validator(schema, registry=Registry().with_resources(resources))
+            store[contents["$id"]] = contents
+    try:  # jsonschema >= 4.18
+        from referencing import Registry, Resource
+        registry = Registry().with_resources(
+            (uri, Resource.from_contents(contents)) for uri, contents in store.items())
+        validator = jsonschema.Draft202012Validator(schema, registry=registry)
+    except ImportError:  # Debian 12's jsonschema 4.10 cannot resolve "anchorlab:" ids: inline
+        validator = jsonschema.Draft202012Validator(inline_defs(schema, store))
     problems = 0
     for path in args[1:]:
         with open(path) as f:
