@@ -13,6 +13,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -323,6 +324,30 @@ TEST(MonitoringWindow, TheEventLoopStaysResponsiveAtFullSpeed) {
   std::printf("event-loop lateness over %zu probes: median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               late_ms.size(), late_ms[late_ms.size() / 2], p99, late_ms.back());
   EXPECT_LT(p99, 50.0);
+}
+
+}  // namespace
+}  // namespace anchorlab::ui
+
+namespace anchorlab::ui {
+namespace {
+
+// The views' one-letter keys must not steal letters typed into the query box.
+TEST(MonitoringWindow, TypingAGoalDoesNotTriggerOneLetterShortcuts) {
+  ShellGameWindow f;
+  auto* box = f.window.findChild<QLineEdit*>(QStringLiteral("query_box"));
+  ASSERT_NE(box, nullptr);
+  f.window.activateWindow();
+  box->setFocus();
+  const bool depth = f.action("depth_action")->isChecked();
+  const bool particles = f.action("particles_action")->isChecked();
+  QTest::keyClicks(box, QStringLiteral("depth(frozen, cup) trails"));
+  EXPECT_EQ(box->text(), QStringLiteral("depth(frozen, cup) trails"));
+  EXPECT_EQ(f.action("depth_action")->isChecked(), depth);
+  EXPECT_EQ(f.action("particles_action")->isChecked(), particles);
+  EXPECT_FALSE(f.action("freeze_action")->isChecked());
+  QTest::qWait(100);  // a Space taken as play/pause would have started the worker by now
+  EXPECT_FALSE(f.controller.isPlaying());
 }
 
 }  // namespace
