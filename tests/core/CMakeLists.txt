@@ -14,6 +14,7 @@ add_executable(anchorlab_core_tests
   pipeline/percept_sequence_test.cpp
   pipeline/run_report_test.cpp
   pipeline/matcher_choice_test.cpp
+  pipeline/annotation_session_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp

@@ -67,9 +67,11 @@ std::shared_ptr<const Snapshot> ReplayRunner::step() {
   if (finished()) {
     throw std::logic_error("replay already finished");
   }
-  const PerceptFrame frame = std::move(*ahead_);
+  last_frame_ = std::move(*ahead_);
+  const PerceptFrame& frame = last_frame_;
   auto start = std::chrono::steady_clock::now();
-  const anchoring::FrameDecision decision = system_.process(frame.percepts, frame.time_s);
+  last_decision_ = system_.process(frame.percepts, frame.time_s);
+  const anchoring::FrameDecision& decision = last_decision_;
   const double anchoring_ms = msSince(start);
   start = std::chrono::steady_clock::now();
   std::vector<std::string> warnings;

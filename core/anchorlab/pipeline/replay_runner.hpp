@@ -33,6 +33,10 @@ class ReplayRunner {
   std::shared_ptr<const Snapshot> step();
 
   const PerceptSource& source() const { return source_; }
+  /// The percepts of the frame the last step() processed, and the system's decision on them
+  /// (before the reasoner's track); empty before the first step.
+  const PerceptFrame& lastFrame() const { return last_frame_; }
+  const anchoring::FrameDecision& lastDecision() const { return last_decision_; }
 
   /// Couples `reasoner` (may be null: anchoring alone) from the next frame on.
   void setReasoner(std::shared_ptr<Reasoner> reasoner);
@@ -49,6 +53,8 @@ class ReplayRunner {
   PerceptSource& source_;
   anchoring::AnchoringSystem& system_;
   std::optional<PerceptFrame> ahead_;
+  PerceptFrame last_frame_;
+  anchoring::FrameDecision last_decision_;
   std::size_t processed_ = 0;
   double last_time_s_ = 0.0;
   std::shared_ptr<Reasoner> reasoner_;

@@ -1,0 +1,178 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include <anchorlab/pipeline/annotation_session.hpp>
+
+namespace anchorlab::pipeline {
+
+AnnotationSession::AnnotationSession(learning::LabelStore store, Params params)
+    : store_(std::move(store)), params_(std::move(params)) {}
+
+void AnnotationSession::beforeFrame(const anchoring::AnchoringSystem& system) {
+  next_before_ = system;
+}
+
+void AnnotationSession::afterFrame(std::vector<anchoring::Percept> percepts,
+                                   anchoring::FrameDecision decision,
+                                   std::shared_ptr<const Snapshot> snapshot) {
+  before_ = std::move(next_before_);
+  next_before_.reset();
+  percepts_ = std::move(percepts);
+  automatic_ = std::move(decision);
+  snapshot_ = std::move(snapshot);
+}
+
+std::size_t AnnotationSession::frame() const {
+  return snapshot_ ? snapshot_->frame : 0;
+}
+
+std::size_t AnnotationSession::perceptIndex(const std::string& percept_id) const {
+  for (std::size_t i = 0; i < percepts_.size(); ++i) {
+    if (percepts_[i].id == percept_id) {
+      return i;
+    }
+  }
+  throw std::invalid_argument("no percept '" + percept_id + "' in the frame");
+}
+
+std::vector<anchoring::Candidate> AnnotationSession::candidates(
+    const std::string& percept_id, std::size_t count, std::optional<double> window_k_s) const {
+  if (!hasFrame()) {
+    throw std::invalid_argument("no frame to annotate");
+  }
+  const anchoring::Percept& percept = percepts_[perceptIndex(percept_id)];
+  return before_->bestCandidates(percept, snapshot_->time_s, count, window_k_s);
+}
+
+std::shared_ptr<const Snapshot> AnnotationSession::decide(
+    anchoring::AnchoringSystem& system, const std::string& percept_id,
+    const std::vector<anchoring::Candidate>& shown, const std::optional<std::string>& chosen,
+    double k_s) {
+  if (!hasFrame()) {
+    throw std::invalid_argument("no frame to annotate");
+  }
+  perceptIndex(percept_id);  // throws for an unknown percept
+  if (chosen && std::none_of(shown.begin(), shown.end(), [&](const anchoring::Candidate& c) {
+        return c.anchor_id == *chosen;
+      })) {
+    throw std::invalid_argument("'" + *chosen + "' is not among the candidates shown");
+  }
+  Made made;
+  made.frame = frame();
+  made.percept_id = percept_id;
+  made.chosen = chosen;
+  made.labels.annotator = params_.annotator;
+  made.labels.session = params_.session;
+  made.labels.frame_time_s = snapshot_->time_s;
+  made.labels.percept_id = percept_id;
+  made.labels.k_s = k_s;
+  for (const anchoring::Candidate& candidate : shown) {
+    made.labels.candidates.push_back({candidate.anchor_id, candidate.similarities,
+                                      chosen && candidate.anchor_id == *chosen ? 1 : 0});
+  }
+  // No anchor to compare with (the first object of a run) is an acquire without labels.
+  if (!made.labels.candidates.empty()) {
+    made.decision_id = store_.addDecision(made.labels);
+  }
+  done_.push_back(std::move(made));
+  undone_.clear();
+  return recommit(system);
+}
+
+AnnotationSession::Change AnnotationSession::undo(anchoring::AnchoringSystem& system) {
+  Change change;
+  if (done_.empty()) {
+    return change;
+  }
+  Made made = done_.back();
+  if (made.decision_id != 0) {
+    store_.removeDecision(made.decision_id);
+  }
+  done_.pop_back();
+  undone_.push_back(made);
+  change.done = true;
+  if (hasFrame() && made.frame == frame()) {
+    change.snapshot = recommit(system);
+  }
+  return change;
+}
+
+AnnotationSession::Change AnnotationSession::redo(anchoring::AnchoringSystem& system) {
+  Change change;
+  if (undone_.empty()) {
+    return change;
+  }
+  Made made = undone_.back();
+  made.decision_id = made.labels.candidates.empty() ? 0 : store_.addDecision(made.labels);
+  undone_.pop_back();
+  done_.push_back(made);
+  change.done = true;
+  if (hasFrame() && made.frame == frame()) {
+    change.snapshot = recommit(system);
+  }
+  return change;
+}
+
+AnnotationSession::Counts AnnotationSession::counts() const {
+  Counts counts;
+  counts.decisions = done_.size();
+  for (const Made& made : done_) {
+    for (const learning::Decision::Candidate& candidate : made.labels.candidates) {
+      ++counts.labels;
+      ++(candidate.label == 1 ? counts.matches : counts.non_matches);
+    }
+  }
+  return counts;
+}
+
+std::shared_ptr<const Snapshot> AnnotationSession::recommit(
+    anchoring::AnchoringSystem& system) const {
+  system = *before_;
+  // The matcher's decisions first (an acquire stays an acquire: its new anchor does not exist
+  // before the frame), then every annotation of the frame in the order made, so a later one
+  // wins and an anchor an annotation gives away is taken from the percept that had it.
+  std::vector<std::optional<std::string>> assignment(percepts_.size());
+  for (std::size_t i = 0; i < percepts_.size(); ++i) {
+    if (automatic_.events[i].action != anchoring::AnchoringAction::kAcquire) {
+      assignment[i] = automatic_.anchor_of_percept[i];
+    }
+  }
+  for (const Made& made : done_) {
+    if (made.frame != frame()) {
+      continue;
+    }
+    const std::size_t index = perceptIndex(made.percept_id);
+    if (made.chosen) {
+      for (std::optional<std::string>& other : assignment) {
+        if (other == made.chosen) {
+          other.reset();
+        }
+      }
+    }
+    assignment[index] = made.chosen;
+  }
+  const anchoring::FrameDecision decision = system.commit(percepts_, snapshot_->time_s, assignment);
+  // The reasoner stepped once for this frame; its beliefs stay with the anchors still unseen.
+  for (const AnchorSummary& anchor : snapshot_->anchors) {
+    const anchoring::Anchor* now = system.world().find(anchor.id);
+    if (anchor.state == anchoring::AnchorState::kTracked && anchor.belief && now &&
+        now->state != anchoring::AnchorState::kObserved) {
+      system.track(anchor.id, *anchor.belief);
+    }
+  }
+  auto snapshot =
+      std::make_shared<Snapshot>(makeSnapshot(system, percepts_, decision, snapshot_->frame_total));
+  snapshot->reasoner = snapshot_->reasoner;
+  snapshot->warnings = snapshot_->warnings;
+  snapshot->truth_holders = snapshot_->truth_holders;
+  snapshot->view = snapshot_->view;
+  snapshot->stage_ms = snapshot_->stage_ms;
+  for (const anchoring::AnchoringEvent& event : snapshot_->events) {
+    if (event.action == anchoring::AnchoringAction::kTrack) {
+      snapshot->events.push_back(event);
+    }
+  }
+  return snapshot;
+}
+
+}  // namespace anchorlab::pipeline

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <anchorlab/anchoring/anchoring_system.hpp>
+#include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/pipeline/snapshot.hpp>
+
+namespace anchorlab::pipeline {
+
+/// A person's acquire / re-acquire decisions on the newest frame (the paper's Fig. 3): the
+/// frame's percepts and the system as it was before the frame are kept, so a decision can
+/// re-decide the frame — the chosen anchor re-acquired, or a new object acquired — and be undone.
+/// Every decision goes to the label store in one transaction as it is made, so a killed process
+/// keeps all of them.
+///
+/// Not thread-safe: the thread that runs the anchoring system only.
+class AnnotationSession {
+ public:
+  /// Who annotates and in which session; written into every row.
+  struct Params {
+    std::string annotator = "anonymous";
+    std::string session;
+  };
+
+  /// Labels and decisions of this session.
+  struct Counts {
+    std::size_t decisions = 0;
+    std::size_t labels = 0;
+    std::size_t matches = 0;
+    std::size_t non_matches = 0;
+  };
+
+  /// What an undo or redo did.
+  struct Change {
+    /// The frame's new snapshot when the decision was of the newest frame (its anchoring action
+    /// was reverted or re-applied); null when only its labels changed (the run has gone on).
+    std::shared_ptr<const Snapshot> snapshot;
+    /// False when there was nothing to undo or redo.
+    bool done = false;
+  };
+
+  AnnotationSession(learning::LabelStore store, Params params);
+
+  /// Keeps `system` as it is before its next frame. Call before every frame.
+  void beforeFrame(const anchoring::AnchoringSystem& system);
+  /// The frame just processed: its percepts (in snapshot order), the system's automatic
+  /// decision and its snapshot. Decisions from now on are about this frame.
+  void afterFrame(std::vector<anchoring::Percept> percepts, anchoring::FrameDecision decision,
+                  std::shared_ptr<const Snapshot> snapshot);
+
+  /// Whether a frame can be annotated (one was processed after beforeFrame).
+  bool hasFrame() const { return before_ && snapshot_; }
+  /// Index of that frame.
+  std::size_t frame() const;
+
+  /// The best `count` anchors for `percept_id` of the frame, as the system was before it, best
+  /// score first; with `window_k_s`, only anchors last seen within [t − k, t]. Throws
+  /// std::invalid_argument for an unknown percept or no frame.
+  std::vector<anchoring::Candidate> candidates(const std::string& percept_id, std::size_t count,
+                                               std::optional<double> window_k_s) const;
+
+  /// Decides `percept_id`: the pair with `chosen` labelled 1 and every other `shown` candidate
+  /// 0 (`chosen` null: a new object, all 0; `chosen` must be among `shown`), stored in one
+  /// transaction. Then `system` is put back to its state before the frame and the frame
+  /// committed again: each annotated percept as annotated, the others as the matcher decided (a
+  /// percept whose anchor an annotation took is acquired). Beliefs of anchors tracked in the
+  /// frame stay. Returns the frame's new snapshot. Throws std::invalid_argument for a bad
+  /// choice; InputError when the store cannot be written (nothing changes then).
+  std::shared_ptr<const Snapshot> decide(anchoring::AnchoringSystem& system,
+                                         const std::string& percept_id,
+                                         const std::vector<anchoring::Candidate>& shown,
+                                         const std::optional<std::string>& chosen, double k_s);
+  /// Removes the newest decision's labels from the store and, when it is of the newest frame,
+  /// reverts its anchoring action.
+  Change undo(anchoring::AnchoringSystem& system);
+  /// Stores the newest undone decision again (a new decision id) and re-applies it.
+  Change redo(anchoring::AnchoringSystem& system);
+  bool canUndo() const { return !done_.empty(); }
+  bool canRedo() const { return !undone_.empty(); }
+
+  Counts counts() const;
+  const learning::LabelStore& store() const { return store_; }
+
+ private:
+  struct Made {
+    std::int64_t decision_id = 0;
+    std::size_t frame = 0;
+    std::string percept_id;
+    std::optional<std::string> chosen;
+    learning::Decision labels;
+  };
+
+  std::size_t perceptIndex(const std::string& percept_id) const;
+  /// Puts `system` back before the frame and commits it with the current annotations.
+  std::shared_ptr<const Snapshot> recommit(anchoring::AnchoringSystem& system) const;
+
+  learning::LabelStore store_;
+  Params params_;
+  std::optional<anchoring::AnchoringSystem> next_before_;
+  std::optional<anchoring::AnchoringSystem> before_;
+  std::vector<anchoring::Percept> percepts_;
+  anchoring::FrameDecision automatic_;
+  std::shared_ptr<const Snapshot> snapshot_;
+  /// Decisions made (newest last) and undone (newest undone last).
+  std::vector<Made> done_;
+  std::vector<Made> undone_;
+};
+
+}  // namespace anchorlab::pipeline

@@ -1,0 +1,170 @@
+#include <filesystem>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <anchorlab/anchoring/rule_matcher.hpp>
+#include <anchorlab/pipeline/annotation_session.hpp>
+
+#include "support/percept_factory.hpp"
+
+namespace anchorlab::pipeline {
+namespace {
+
+using anchoring::AnchoringAction;
+using anchoring::AnchoringSystem;
+using anchoring::AnchorState;
+using anchoring::Percept;
+
+/// A red cup at x, and optionally a second red cup at x + 0.3, at `time_s`.
+std::vector<Percept> cups(double time_s, double x_m, bool second = false) {
+  std::vector<Percept> percepts = {
+      test::makePercept("p0", "cup", 0.0, {x_m, 0.0, 0.8}, {0.08, 0.08, 0.1}, time_s)};
+  if (second) {
+    percepts.push_back(
+        test::makePercept("p1", "cup", 0.0, {x_m + 0.3, 0.0, 0.8}, {0.08, 0.08, 0.1}, time_s));
+  }
+  return percepts;
+}
+
+struct AnnotationSessionTest : ::testing::Test {
+  AnnotationSessionTest()
+      : path((std::filesystem::temp_directory_path() /
+              ("anchorlab-annotation-" + std::to_string(::getpid()) + ".sqlite"))
+                 .string()),
+        system({}, std::make_shared<anchoring::RuleMatcher>()) {
+    std::filesystem::remove(path);
+    session.emplace(learning::LabelStore::open(path),
+                    AnnotationSession::Params{"ada", "test session"});
+  }
+  ~AnnotationSessionTest() override {
+    session.reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) {
+      std::filesystem::remove(path + suffix);
+    }
+  }
+
+  /// Processes a frame the way the window's worker does.
+  std::shared_ptr<const Snapshot> play(const std::vector<Percept>& percepts, double time_s) {
+    session->beforeFrame(system);
+    const anchoring::FrameDecision decision = system.process(percepts, time_s);
+    auto snapshot = std::make_shared<const Snapshot>(makeSnapshot(system, percepts, decision, 0));
+    session->afterFrame(percepts, decision, snapshot);
+    return snapshot;
+  }
+
+  const AnchorSummary* anchor(const Snapshot& s, const std::string& id) {
+    for (const AnchorSummary& a : s.anchors) {
+      if (a.id == id) {
+        return &a;
+      }
+    }
+    return nullptr;
+  }
+
+  std::string path;
+  AnchoringSystem system;
+  std::optional<AnnotationSession> session;
+};
+
+TEST_F(AnnotationSessionTest, NewObjectLabelsEveryCandidateZeroAndAcquires) {
+  play(cups(0.0, 0.0), 0.0);
+  const auto automatic = play(cups(0.1, 0.01), 0.1);
+  ASSERT_EQ(automatic->percepts[0].anchor_id, "cup-1");  // the matcher re-acquired it
+
+  const auto candidates = session->candidates("p0", 3, 5.0);
+  ASSERT_EQ(candidates.size(), 1u);
+  const auto annotated = session->decide(system, "p0", candidates, std::nullopt, 5.0);
+  EXPECT_EQ(annotated->frame, automatic->frame);
+  EXPECT_EQ(annotated->percepts[0].anchor_id, "cup-2");
+  EXPECT_EQ(annotated->percepts[0].action, AnchoringAction::kAcquire);
+  EXPECT_EQ(anchor(*annotated, "cup-1")->state, AnchorState::kLost);
+  EXPECT_EQ(system.world().anchors().size(), 2u);
+
+  // The row holds exactly what the core computed for the pair.
+  const auto rows = session->store().rows();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].annotator, "ada");
+  EXPECT_EQ(rows[0].session, "test session");
+  EXPECT_EQ(rows[0].percept_id, "p0");
+  EXPECT_EQ(rows[0].anchor_id, "cup-1");
+  EXPECT_EQ(rows[0].similarities, candidates[0].similarities);
+  EXPECT_DOUBLE_EQ(rows[0].frame_time_s, 0.1);
+  EXPECT_DOUBLE_EQ(rows[0].k_s, 5.0);
+  EXPECT_EQ(rows[0].label, 0);
+  EXPECT_EQ(session->counts().decisions, 1u);
+  EXPECT_EQ(session->counts().non_matches, 1u);
+}
+
+TEST_F(AnnotationSessionTest, UndoRemovesTheLabelsAndRevertsTheActionRedoRestoresBoth) {
+  play(cups(0.0, 0.0), 0.0);
+  play(cups(0.1, 0.01), 0.1);
+  session->decide(system, "p0", session->candidates("p0", 3, std::nullopt), std::nullopt, 1.0);
+  ASSERT_EQ(system.world().anchors().size(), 2u);
+
+  const auto undone = session->undo(system);
+  ASSERT_TRUE(undone.done);
+  ASSERT_NE(undone.snapshot, nullptr);
+  EXPECT_EQ(undone.snapshot->percepts[0].anchor_id, "cup-1");
+  EXPECT_EQ(system.world().anchors().size(), 1u);
+  EXPECT_EQ(session->store().decisionCount(), 0u);
+  EXPECT_EQ(session->counts().decisions, 0u);
+  EXPECT_FALSE(session->undo(system).done);
+
+  const auto redone = session->redo(system);
+  ASSERT_TRUE(redone.done);
+  EXPECT_EQ(redone.snapshot->percepts[0].anchor_id, "cup-2");
+  EXPECT_EQ(session->store().decisionCount(), 1u);
+  EXPECT_FALSE(session->canRedo());
+}
+
+TEST_F(AnnotationSessionTest, ChoosingAnAnchorLabelsItOneAndTakesItFromTheOtherPercept) {
+  play(cups(0.0, 0.0, true), 0.0);  // cup-1 at 0, cup-2 at 0.3
+  const auto automatic = play(cups(0.1, 0.0, true), 0.1);
+  ASSERT_EQ(automatic->percepts[0].anchor_id, "cup-1");
+  ASSERT_EQ(automatic->percepts[1].anchor_id, "cup-2");
+
+  // The person says p0 is cup-2: p1, which had cup-2, becomes a new object.
+  const auto shown = session->candidates("p0", 2, std::nullopt);
+  ASSERT_EQ(shown.size(), 2u);
+  const auto annotated = session->decide(system, "p0", shown, std::string("cup-2"), 2.0);
+  EXPECT_EQ(annotated->percepts[0].anchor_id, "cup-2");
+  EXPECT_EQ(annotated->percepts[0].action, AnchoringAction::kReacquire);
+  EXPECT_EQ(annotated->percepts[1].anchor_id, "cup-3");
+  const auto rows = session->store().rows();
+  ASSERT_EQ(rows.size(), 2u);
+  for (const learning::LabelRow& row : rows) {
+    EXPECT_EQ(row.label, row.anchor_id == "cup-2" ? 1 : 0);
+  }
+  EXPECT_EQ(session->counts().matches, 1u);
+  EXPECT_THROW(session->decide(system, "p0", shown, std::string("cup-9"), 2.0),
+               std::invalid_argument);
+  EXPECT_THROW(session->decide(system, "p7", shown, std::nullopt, 2.0), std::invalid_argument);
+}
+
+TEST_F(AnnotationSessionTest, AfterTheRunGoesOnUndoOnlyRemovesTheLabels) {
+  play(cups(0.0, 0.0), 0.0);
+  play(cups(0.1, 0.01), 0.1);
+  session->decide(system, "p0", session->candidates("p0", 3, std::nullopt), std::nullopt, 1.0);
+  play(cups(0.2, 0.02), 0.2);
+  const std::size_t anchors = system.world().anchors().size();
+  const auto undone = session->undo(system);
+  EXPECT_TRUE(undone.done);
+  EXPECT_EQ(undone.snapshot, nullptr);
+  EXPECT_EQ(system.world().anchors().size(), anchors);
+  EXPECT_EQ(session->store().decisionCount(), 0u);
+}
+
+TEST_F(AnnotationSessionTest, TheFirstObjectHasNoCandidatesAndNoLabels) {
+  play(cups(0.0, 0.0), 0.0);
+  const auto shown = session->candidates("p0", 3, std::nullopt);
+  EXPECT_TRUE(shown.empty());
+  const auto annotated = session->decide(system, "p0", shown, std::nullopt, 1.0);
+  EXPECT_EQ(annotated->percepts[0].anchor_id, "cup-1");
+  EXPECT_EQ(session->store().decisionCount(), 0u);
+  EXPECT_EQ(session->counts().decisions, 1u);
+  EXPECT_EQ(session->counts().labels, 0u);
+}
+
+}  // namespace
+}  // namespace anchorlab::pipeline
