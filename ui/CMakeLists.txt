@@ -12,6 +12,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/snapshot_types.cpp
   anchorlab/ui/anchor_palette.cpp
   anchorlab/ui/anchor_trails.cpp
+  anchorlab/ui/replay_worker.cpp
   anchorlab/ui/replay_controller.cpp
   anchorlab/ui/anchor_table_model.cpp
   anchorlab/ui/event_log_model.cpp
@@ -33,6 +34,9 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/scene_camera.cpp
   anchorlab/ui/scene_view.cpp
   anchorlab/ui/main_window_playback.cpp
+  anchorlab/ui/anchor_thumbnails.cpp
+  anchorlab/ui/annotation_panel.cpp
+  anchorlab/ui/main_window_annotation.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)
 # The Q_OBJECT headers sit next to their sources, so AUTOMOC finds them without a list.

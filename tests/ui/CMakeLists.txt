@@ -18,6 +18,7 @@ add_executable(anchorlab_ui_tests
   snapshot_history_test.cpp
   pipeline_status_test.cpp
   monitoring_window_test.cpp
+  annotation_test.cpp
 )
 # The scene tests look at the builder's VTK camera and props.
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test

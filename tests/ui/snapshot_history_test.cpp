@@ -80,6 +80,11 @@ TEST(SnapshotHistory, AnEarlierFrameStartsOver) {
   for (std::size_t frame = 0; frame < 5; ++frame) {
     history.add(snapshotOf(frame));
   }
+  const SnapshotPtr again = snapshotOf(4);  // the newest frame re-decided
+  history.add(again);
+  EXPECT_EQ(history.size(), 5u);
+  EXPECT_EQ(history.find(4), again);
+  EXPECT_EQ(history.viewBytes(), 5u * 30000u);
   history.add(snapshotOf(0));  // a restart
   EXPECT_EQ(history.size(), 1u);
   EXPECT_EQ(history.viewBytes(), 30000u);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <anchorlab/pipeline/annotation_session.hpp>
@@ -20,6 +21,19 @@ void AnnotationSession::afterFrame(std::vector<anchoring::Percept> percepts,
   percepts_ = std::move(percepts);
   automatic_ = std::move(decision);
   snapshot_ = std::move(snapshot);
+}
+
+void AnnotationSession::clearFrame() {
+  before_.reset();
+  next_before_.reset();
+  percepts_.clear();
+  snapshot_.reset();
+  // No frame of a later run is the frame these decisions were about.
+  for (std::vector<Made>* decisions : {&done_, &undone_}) {
+    for (Made& made : *decisions) {
+      made.frame = std::numeric_limits<std::size_t>::max();
+    }
+  }
 }
 
 std::size_t AnnotationSession::frame() const {

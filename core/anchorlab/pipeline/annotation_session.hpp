@@ -54,6 +54,9 @@ class AnnotationSession {
   void afterFrame(std::vector<anchoring::Percept> percepts, anchoring::FrameDecision decision,
                   std::shared_ptr<const Snapshot> snapshot);
 
+  /// Forgets the frame (a restart or a new source): earlier decisions keep their labels, and
+  /// undoing them no longer touches the anchors.
+  void clearFrame();
   /// Whether a frame can be annotated (one was processed after beforeFrame).
   bool hasFrame() const { return before_ && snapshot_; }
   /// Index of that frame.

@@ -145,6 +145,19 @@ std::string CameraView::anchorOfPercept(const std::string& percept_id) const {
 }
 
 QString CameraView::anchorAt(const QPoint& widget_pos) const {
+  const QString percept = perceptAt(widget_pos);
+  return percept.isEmpty() ? QString()
+                           : QString::fromStdString(anchorOfPercept(percept.toStdString()));
+}
+
+void CameraView::setSelectedPercept(const QString& percept_id) {
+  if (selected_percept_ != percept_id) {
+    selected_percept_ = percept_id;
+    update();
+  }
+}
+
+QString CameraView::perceptAt(const QPoint& widget_pos) const {
   if (!snapshot_ || !snapshot_->view || imageSize().isEmpty()) {
     return {};
   }
@@ -154,7 +167,7 @@ QString CameraView::anchorAt(const QPoint& widget_pos) const {
   for (const pipeline::PerceptOutline& outline : snapshot_->view->outlines) {
     for (const std::vector<cv::Point>& contour : outline.contours) {
       if (contour.size() >= 3 && cv::pointPolygonTest(contour, point, false) >= 0) {
-        return QString::fromStdString(anchorOfPercept(outline.percept_id));
+        return QString::fromStdString(outline.percept_id);
       }
     }
   }
@@ -163,9 +176,15 @@ QString CameraView::anchorAt(const QPoint& widget_pos) const {
 
 void CameraView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) {
-    const QString anchor = anchorAt(event->pos());
-    if (!anchor.isEmpty()) {
-      emit anchorClicked(anchor);
+    const QString percept = perceptAt(event->pos());
+    if (percept.isEmpty()) {
+      emit backgroundClicked();
+    } else {
+      emit perceptClicked(percept);
+      const QString anchor = QString::fromStdString(anchorOfPercept(percept.toStdString()));
+      if (!anchor.isEmpty()) {
+        emit anchorClicked(anchor);
+      }
     }
   }
   QWidget::mousePressEvent(event);
@@ -222,6 +241,11 @@ void CameraView::drawOutlines(QPainter& painter, LabelLayout& labels) const {
     }
     const double width = highlighted ? 4.0 : 2.0;
     painter.setBrush(Qt::NoBrush);
+    if (QString::fromStdString(outline.percept_id) == selected_percept_) {
+      // The segment being annotated: a wide white dashed ring around its outline.
+      painter.setPen(QPen(Qt::white, width + 7.0, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+      painter.drawPath(path);
+    }
     // A pale halo under the line: a dark hue on a dark object (brown on a red cup) still shows.
     painter.setPen(
         QPen(QColor(255, 255, 255, 140), width + 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));

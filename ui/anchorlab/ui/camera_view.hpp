@@ -34,8 +34,13 @@ class CameraView : public QWidget {
   /// Draws `anchor_id`'s outline thicker; empty for none.
   void setHighlightedAnchor(const QString& anchor_id);
 
-  /// The anchor of the percept whose outline contains `widget_pos` (widget pixels); empty if
-  /// none.
+  /// Marks `percept_id`'s segment as the one being annotated (a white ring); empty for none.
+  void setSelectedPercept(const QString& percept_id);
+  QString selectedPercept() const { return selected_percept_; }
+
+  /// The percept whose outline contains `widget_pos` (widget pixels); empty if none.
+  QString perceptAt(const QPoint& widget_pos) const;
+  /// The anchor of that percept; empty if none.
   QString anchorAt(const QPoint& widget_pos) const;
   /// Where image pixel `pixel` is drawn, in widget pixels. Pixel coordinates as OpenCV and
   /// projectToImage have them: (0, 0) is the centre of the top-left pixel.
@@ -45,8 +50,11 @@ class CameraView : public QWidget {
   QSize minimumSizeHint() const override { return {160, 90}; }
 
  signals:
-  /// A click inside a percept's outline.
+  /// A click inside a percept's outline: its anchor, and the percept itself.
   void anchorClicked(QString anchor_id);
+  void perceptClicked(QString percept_id);
+  /// A click outside every outline (annotation: "a new object" when a segment is selected).
+  void backgroundClicked();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -74,6 +82,7 @@ class CameraView : public QWidget {
   bool scaled_depth_ = false;
   bool show_depth_ = false;
   QString highlighted_;
+  QString selected_percept_;
 };
 
 }  // namespace anchorlab::ui

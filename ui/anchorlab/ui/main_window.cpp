@@ -79,6 +79,7 @@ MainWindow::MainWindow(ReplayController* controller, QWidget* parent)
   createViews();
   createActions();
   createViewMenu();
+  createAnnotation();
   createStatusBar();
   connectController();
 }

@@ -2,10 +2,12 @@
 
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QSet>
 #include <QString>
 #include <QStringList>
 #include <QTimer>
 
+#include <anchorlab/ui/anchor_thumbnails.hpp>
 #include <anchorlab/ui/pipeline_status.hpp>
 #include <anchorlab/ui/snapshot_history.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
@@ -22,6 +24,7 @@ class QTableView;
 namespace anchorlab::ui {
 
 class AnchorTableModel;
+class AnnotationPanel;
 class CameraView;
 class ElidedLabel;
 class EventLogModel;
@@ -79,6 +82,21 @@ class MainWindow : public QMainWindow {
   /// Saves the anchors of the shown snapshot to `path` (resources/schemas/anchors.schema.json);
   /// false (with the reason in errorText()) when there is none or the file cannot be written.
   bool exportAnchors(const QString& path);
+
+  /// Annotation (the paper's Fig. 3; see README "Annotation"): decisions of `annotator` go to
+  /// the label store at `path`, created when absent. The answer comes asynchronously: the
+  /// panel shows the store, or the one-line reason it did not open.
+  void openLabelStore(const QString& path, const QString& annotator);
+  /// Whether the source is frozen for annotation.
+  bool isFrozen() const;
+  /// Selects `percept_id` of the frozen frame for annotation and asks for its candidates, as a
+  /// click on its segment does.
+  void selectSegment(const QString& percept_id);
+  /// The person's answer for the selected segment: the `index`-th candidate shown (0-based), or
+  /// a new object.
+  void chooseCandidate(int index);
+  void chooseNewObject();
+  AnnotationPanel* annotationPanel() const { return annotation_panel_; }
 
   AnchorTableModel* anchorTableModel() const { return anchor_model_; }
   EventLogModel* eventLogModel() const { return event_model_; }
@@ -158,6 +176,13 @@ class MainWindow : public QMainWindow {
   void showShortcuts();
   void showAbout();
   void takeScheduledScreenshot();
+  void createAnnotation();
+  void requestCandidates();
+  void onCandidates(const QString& percept_id, const CandidateList& candidates);
+  void onFrameAnnotated(const SnapshotPtr& snapshot);
+  void onStoppedAtUncertain(qulonglong frame, const QString& percept_id);
+  void selectNextUncertain();
+  void chooseStoreFile();
 
   ReplayController* controller_;
   AnchorTableModel* anchor_model_ = nullptr;
@@ -188,6 +213,14 @@ class MainWindow : public QMainWindow {
   QAction* cloud_action_ = nullptr;
   QMenu* open_menu_ = nullptr;
   QComboBox* speed_box_ = nullptr;
+  AnnotationPanel* annotation_panel_ = nullptr;
+  AnchorThumbnails thumbnails_;
+  /// The percept an annotation was sent for (its event goes to the log when it comes back).
+  QString annotating_percept_;
+  QString annotator_;
+  /// Segments already annotated in the frame `annotated_frame_`, which the queue skips.
+  QSet<QString> annotated_segments_;
+  std::size_t annotated_frame_ = 0;
 
   SourceFactory source_factory_;
   SnapshotHistory history_;

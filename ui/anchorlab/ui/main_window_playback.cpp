@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -21,6 +22,7 @@
 #include <anchorlab/pipeline/anchor_json.hpp>
 #include <anchorlab/ui/anchor_table_model.hpp>
 #include <anchorlab/ui/anchor_trails.hpp>
+#include <anchorlab/ui/annotation_panel.hpp>
 #include <anchorlab/ui/camera_view.hpp>
 #include <anchorlab/ui/elided_label.hpp>
 #include <anchorlab/ui/event_log_model.hpp>
@@ -40,11 +42,17 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   }
   // Events and history of every frame; the views only for the newest, on the render timer.
   history_.add(snapshot);
+  thumbnails_.add(*snapshot);
   event_model_->appendEvents(snapshot->events);
   timeline_->addEvents(snapshot->events);
   timeline_->setHeadFrame(snapshot->frame);
   timeline_->setAvailableFrames(history_.firstFrame(), history_.lastFrame());
   pace_.frameArrived(wall_clock_.elapsed());
+  if (isFrozen() && (!latest_ || latest_->frame != snapshot->frame)) {
+    // A frame still in flight when the freeze came in: annotation moves to it.
+    camera_view_->setSelectedPercept({});
+    annotation_panel_->setFrozen(true, snapshot->frame + 1);
+  }
   latest_ = snapshot;
   rendered_latest_ = false;
   if (!render_timer_.isActive()) {
@@ -200,6 +208,8 @@ void MainWindow::togglePlay() {
   }
   if (freeze_action_->isChecked()) {
     freeze_action_->setChecked(false);
+    toggleFreeze();  // unfreezes and plays
+    return;
   }
   showLive();
   controller_->play();
@@ -258,6 +268,7 @@ void MainWindow::clearViews() {
   finished_ = false;
   rendered_latest_ = true;
   history_.clear();
+  thumbnails_.clear();
   pace_.clear();
   anchor_model_->clear();
   event_model_->clear();

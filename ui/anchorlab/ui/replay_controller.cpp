@@ -1,217 +1,10 @@
-#include <algorithm>
-#include <cmath>
-#include <exception>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
-#include <QElapsedTimer>
-#include <QTimer>
-
-#include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/replay_worker.hpp>
 
 namespace anchorlab::ui {
-
-/// The half of the controller that lives on the worker thread. Only ever touched from there
-/// (after construction), so it needs no locks; it talks to the controller through signals.
-class ReplayWorker : public QObject {
-  Q_OBJECT
-
- public:
-  ReplayWorker(std::unique_ptr<pipeline::PerceptSource> source,
-               anchoring::AnchoringSystem::Params params,
-               std::shared_ptr<const anchoring::Matcher> matcher, double speed)
-      : source_(std::move(source)),
-        params_(std::move(params)),
-        matcher_(std::move(matcher)),
-        speed_(speed) {
-    // The window's views show the frame's images, cloud and outlines.
-    source_->setFrameViews(true);
-    resetSystem();
-    timer_.setSingleShot(true);
-    // Coarse timers may fire up to 5 % late, which would drift noticeably against stream time.
-    timer_.setTimerType(Qt::PreciseTimer);
-    connect(&timer_, &QTimer::timeout, this, &ReplayWorker::playNext);
-  }
-
-  void play() {
-    if (playing_ || runner_->finished()) {
-      return;
-    }
-    setPlaying(true);
-    // The first frame is due now; later ones keep their stream-time distance from it.
-    restartClock(runner_->nextTime());
-    timer_.start(0);
-  }
-
-  void pause() {
-    timer_.stop();
-    setPlaying(false);
-  }
-
-  void step() {
-    if (!playing_ && !runner_->finished()) {
-      processOne();
-    }
-  }
-
-  void restart(quint64 generation) {
-    generation_ = generation;
-    timer_.stop();
-    resetSystem();
-    if (playing_) {
-      restartClock(runner_->nextTime());
-      timer_.start(0);
-    }
-  }
-
-  /// Plays `source` from its first frame instead, with new anchors; keeps playing if it was.
-  void replaceSource(std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> source,
-                     quint64 generation) {
-    source_ = std::move(*source);
-    source_->setFrameViews(true);
-    restart(generation);
-  }
-
-  /// Each run (and each restart) gets a fresh reasoner from `factory`, made on this thread
-  /// before its first frame: the embedded Prolog keeps a filter's particles per thread.
-  void setReasonerFactory(ReplayController::ReasonerFactory factory) {
-    reasoner_factory_ = std::move(factory);
-    reasoner_pending_ = true;
-  }
-
-  /// The goal asked after every frame from now on (empty: none), and once right away.
-  void setQuery(const QString& goal) {
-    query_ = goal.trimmed();
-    answerQuery();
-  }
-
-  void setSpeed(double speed) {
-    speed_ = speed;
-    if (playing_) {
-      // Measure the wait for the next frame from now, at the new speed, from the last frame.
-      restartClock(last_time_s_);
-      timer_.start(delayToNextMs());
-    }
-  }
-
- signals:
-  void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
-  void finishedRun(quint64 generation);
-  void failedWith(quint64 generation, QString message);
-  void queryAnswered(QString goal, QStringList answers, QString error);
-  void playingChanged(bool playing);
-
- private:
-  void resetSystem() {
-    // The runner refers to the system, so it goes first and comes back last.
-    runner_.reset();
-    system_ = std::make_unique<anchoring::AnchoringSystem>(params_, matcher_);
-    source_->rewind();
-    runner_ = std::make_unique<pipeline::ReplayRunner>(*source_, *system_);
-    last_time_s_ = runner_->nextTime();
-    reasoner_pending_ = true;
-  }
-
-  void setPlaying(bool playing) {
-    if (playing_ != playing) {
-      playing_ = playing;
-      emit playingChanged(playing_);
-    }
-  }
-
-  void restartClock(double origin_stream_s) {
-    clock_origin_s_ = origin_stream_s;
-    clock_.start();
-  }
-
-  /// Milliseconds until the next frame is due: stream time since the clock origin / speed.
-  int delayToNextMs() const {
-    if (speed_ <= 0.0) {
-      return 0;
-    }
-    const double due_ms = (runner_->nextTime() - clock_origin_s_) / speed_ * 1000.0;
-    const double wait_ms = due_ms - static_cast<double>(clock_.elapsed());
-    // QTimer takes an int; a very slow speed may ask for longer than that.
-    const double capped = std::clamp(wait_ms, 0.0, double{std::numeric_limits<int>::max()});
-    return static_cast<int>(std::lround(capped));
-  }
-
-  void playNext() {
-    if (!playing_ || !processOne()) {
-      return;
-    }
-    // Returning to the event loop between frames, even at 0 ms, lets pause and restart in.
-    timer_.start(delayToNextMs());
-  }
-
-  /// Processes the next frame; false when playing has to stop (the end or an error).
-  bool processOne() {
-    try {
-      if (reasoner_pending_ && reasoner_factory_) {
-        runner_->setReasoner(reasoner_factory_());
-      }
-      reasoner_pending_ = false;
-      auto snapshot = runner_->step();
-      last_time_s_ = snapshot->time_s;
-      emit snapshotMade(generation_, std::move(snapshot));
-      answerQuery();
-    } catch (const std::exception& error) {
-      timer_.stop();
-      setPlaying(false);
-      emit failedWith(generation_, QString::fromStdString(error.what()));
-      return false;
-    }
-    if (runner_->finished()) {
-      timer_.stop();
-      setPlaying(false);
-      emit finishedRun(generation_);
-      return false;
-    }
-    return true;
-  }
-
-  // Asks the standing query of the reasoner, here on the worker thread, where the reasoner's
-  // particles live.
-  void answerQuery() {
-    if (query_.isEmpty()) {
-      return;
-    }
-    QStringList answers;
-    QString error;
-    if (!runner_->reasoner()) {
-      error = tr("no reasoner: anchoring alone");
-    } else {
-      try {
-        for (const pipeline::ReasonerAnswer& answer :
-             runner_->reasoner()->query(query_.toStdString())) {
-          answers << QStringLiteral("%1  %2").arg(QString::number(answer.probability, 'f', 3),
-                                                  QString::fromStdString(answer.instance));
-        }
-      } catch (const std::exception& e) {
-        error = QString::fromStdString(e.what());
-      }
-    }
-    emit queryAnswered(query_, answers, error);
-  }
-
-  std::unique_ptr<pipeline::PerceptSource> source_;
-  anchoring::AnchoringSystem::Params params_;
-  std::shared_ptr<const anchoring::Matcher> matcher_;
-  std::unique_ptr<anchoring::AnchoringSystem> system_;
-  std::unique_ptr<pipeline::ReplayRunner> runner_;
-  QTimer timer_{this};
-  QElapsedTimer clock_;
-  double clock_origin_s_ = 0.0;
-  double last_time_s_ = 0.0;
-  double speed_ = 1.0;
-  bool playing_ = false;
-  quint64 generation_ = 0;
-  ReplayController::ReasonerFactory reasoner_factory_;
-  QString query_;
-  bool reasoner_pending_ = false;
-};
 
 ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> source,
                                    anchoring::AnchoringSystem::Params params,
@@ -252,6 +45,26 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
   });
   connect(worker_, &ReplayWorker::playingChanged, this, &ReplayController::onWorkerPlayingChanged);
   connect(worker_, &ReplayWorker::queryAnswered, this, &ReplayController::queryAnswered);
+  connect(worker_, &ReplayWorker::matcherChanged, this, [this](const QString& description) {
+    matcher_description_ = description.toStdString();
+    emit matcherChanged(description);
+  });
+  connect(worker_, &ReplayWorker::labelStoreOpened, this, &ReplayController::labelStoreOpened);
+  connect(worker_, &ReplayWorker::annotationFailed, this, &ReplayController::annotationFailed);
+  connect(worker_, &ReplayWorker::candidatesReady, this, &ReplayController::candidatesReady);
+  connect(worker_, &ReplayWorker::annotationCountsChanged, this,
+          &ReplayController::annotationCountsChanged);
+  connect(worker_, &ReplayWorker::frameAnnotated, this, [this](quint64 generation, SnapshotPtr s) {
+    if (generation == generation_) {
+      emit frameAnnotated(std::move(s));
+    }
+  });
+  connect(worker_, &ReplayWorker::stoppedAtUncertain, this,
+          [this](quint64 generation, qulonglong frame, const QString& percept_id) {
+            if (generation == generation_) {
+              emit stoppedAtUncertain(frame, percept_id);
+            }
+          });
 
   thread_.setObjectName(QStringLiteral("anchorlab-replay"));
   thread_.start();
@@ -320,6 +133,61 @@ void ReplayController::setSpeed(double speed) {
       worker_, [w = worker_, speed] { w->setSpeed(speed); }, Qt::QueuedConnection);
 }
 
+void ReplayController::setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) {
+  if (!matcher) {
+    throw std::invalid_argument("ReplayController::setMatcher: matcher must not be null");
+  }
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, matcher] { w->setMatcher(matcher); }, Qt::QueuedConnection);
+}
+
+void ReplayController::openLabelStore(const QString& path, const QString& annotator,
+                                      const QString& session) {
+  const pipeline::AnnotationSession::Params params{annotator.toStdString(), session.toStdString()};
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, path, params] { w->openLabelStore(path, params); },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::requestCandidates(std::size_t frame, const QString& percept_id, int count,
+                                         double window_k_s) {
+  QMetaObject::invokeMethod(
+      worker_,
+      [w = worker_, frame, percept_id, count, window_k_s] {
+        w->requestCandidates(frame, percept_id, count, window_k_s);
+      },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::annotate(std::size_t frame, const QString& percept_id,
+                                const CandidateList& shown, const QString& chosen_anchor,
+                                double k_s) {
+  const std::optional<std::string> chosen =
+      chosen_anchor.isEmpty() ? std::nullopt : std::optional(chosen_anchor.toStdString());
+  QMetaObject::invokeMethod(
+      worker_,
+      [w = worker_, frame, percept_id, shown, chosen, k_s] {
+        w->annotate(frame, percept_id, shown, chosen, k_s);
+      },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::undoAnnotation() {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->undoAnnotation(); }, Qt::QueuedConnection);
+}
+
+void ReplayController::redoAnnotation() {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->redoAnnotation(); }, Qt::QueuedConnection);
+}
+
+void ReplayController::setStopAtUncertain(bool on, double margin) {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, on, margin] { w->setStopAtUncertain(on, margin); },
+      Qt::QueuedConnection);
+}
+
 void ReplayController::onWorkerPlayingChanged(bool playing) {
   if (playing_ != playing) {
     playing_ = playing;
@@ -328,6 +196,3 @@ void ReplayController::onWorkerPlayingChanged(bool playing) {
 }
 
 }  // namespace anchorlab::ui
-
-// The worker is a private Q_OBJECT of this file; AUTOMOC compiles its meta-object from here.
-#include "replay_controller.moc"

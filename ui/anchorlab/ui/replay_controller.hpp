@@ -59,6 +59,32 @@ class ReplayController : public QObject {
   /// anchors, like restart(); reports of the old source still queued are dropped.
   void setSource(std::unique_ptr<anchorlab::pipeline::PerceptSource> source);
 
+  /// Swaps the matcher (not null): the next frame, and every run after a restart, use it;
+  /// matcherChanged reports it.
+  void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher);
+
+  /// Annotation (DESIGN.md §2; the paper's Fig. 3) works on the newest frame processed.
+  /// Opens the label store at `path` (created when absent) for the decisions of `annotator` in
+  /// `session`; labelStoreOpened or annotationFailed (a corrupt file, a newer schema) answer.
+  void openLabelStore(const QString& path, const QString& annotator, const QString& session);
+  /// The best `count` anchors for `percept_id` of `frame`, which must be the newest frame
+  /// processed, as the system was before it; with `window_k_s` ≥ 0 only anchors last seen
+  /// within [t − k, t]. candidatesReady answers (annotationFailed when the frame moved on).
+  void requestCandidates(std::size_t frame, const QString& percept_id, int count,
+                         double window_k_s);
+  /// `percept_id` is `chosen_anchor` (labels: that pair 1, the other `shown` 0), or a new
+  /// object when `chosen_anchor` is empty (all 0); stored in one transaction, and the frame
+  /// re-decided: frameAnnotated brings its new snapshot.
+  void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
+                const QString& chosen_anchor, double k_s);
+  /// Undo / redo of the newest decision: its labels, and its anchoring action when it is of
+  /// the newest frame (then frameAnnotated brings the frame again).
+  void undoAnnotation();
+  void redoAnnotation();
+  /// While playing, stop at each frame with a pair whose matcher score is within `margin` of
+  /// the decision boundary (stoppedAtUncertain), so a person labels the uncertain ones.
+  void setStopAtUncertain(bool on, double margin);
+
   ReplayController(const ReplayController&) = delete;
   ReplayController& operator=(const ReplayController&) = delete;
 
@@ -96,6 +122,21 @@ class ReplayController : public QObject {
   void playingChanged(bool playing);
   /// Processing a frame threw; playing stopped. `message` is the exception's what().
   void failed(QString message);
+  /// The matcher in use changed (setMatcher).
+  void matcherChanged(QString description);
+  /// The label store is open for annotation.
+  void labelStoreOpened(QString path);
+  /// An annotation request failed (store, percept, write); `message` is one line.
+  void annotationFailed(QString message);
+  /// The answer to requestCandidates.
+  void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
+  /// The newest frame after an annotation, undo or redo.
+  void frameAnnotated(std::shared_ptr<const anchorlab::pipeline::Snapshot> snapshot);
+  /// The session's decisions and labels, and whether undo / redo can do anything.
+  void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
+                               bool can_redo);
+  /// Playing stopped at `frame`, where `percept_id`'s pair scored near the boundary.
+  void stoppedAtUncertain(qulonglong frame, QString percept_id);
   /// The answers of the standing query, each "0.910  under(block-1,cup-2)", most probable
   /// first; or `error` (the goal does not parse, no reasoner).
   void queryAnswered(QString goal, QStringList answers, QString error);

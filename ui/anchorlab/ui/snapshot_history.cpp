@@ -35,7 +35,15 @@ void SnapshotHistory::add(const SnapshotPtr& snapshot) {
   if (!snapshot) {
     return;
   }
-  if (!snapshots_.empty() && snapshot->frame <= snapshots_.back()->frame) {
+  if (!snapshots_.empty() && snapshot->frame == snapshots_.back()->frame) {
+    // The newest frame again, re-decided by an annotation: it replaces the kept one.
+    view_bytes_ -= viewBytesOf(*snapshots_.back());
+    snapshots_.back() = snapshot;
+    view_bytes_ += viewBytesOf(*snapshot);
+    enforceViewBudget();
+    return;
+  }
+  if (!snapshots_.empty() && snapshot->frame < snapshots_.back()->frame) {
     clear();
   }
   snapshots_.push_back(snapshot);

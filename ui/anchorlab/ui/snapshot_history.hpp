@@ -21,8 +21,9 @@ class SnapshotHistory {
   explicit SnapshotHistory(std::size_t max_frames = kDefaultMaxFrames,
                            std::size_t max_view_bytes = kDefaultMaxViewBytes);
 
-  /// Appends `snapshot`. One whose frame is not after the newest (a restart, a new source)
-  /// starts the history over. Null is ignored.
+  /// Appends `snapshot`. One of the newest frame replaces it (an annotation re-decided the
+  /// frame); one of an earlier frame (a restart, a new source) starts the history over. Null is
+  /// ignored.
   void add(const SnapshotPtr& snapshot);
   void clear();
 

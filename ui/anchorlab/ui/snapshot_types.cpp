@@ -8,6 +8,8 @@ void registerSnapshotMetaType() {
     // Registered under both spellings: signals declare the full type (so moc and QSignalSpy
     // resolve it), while code may use the alias.
     qRegisterMetaType<SnapshotPtr>("anchorlab::ui::SnapshotPtr");
+    qRegisterMetaType<CandidateList>("anchorlab::ui::CandidateList");
+    qRegisterMetaType<AnnotationCounts>("anchorlab::ui::AnnotationCounts");
     return qRegisterMetaType<SnapshotPtr>();
   }();
   static_cast<void>(kId);

@@ -1,0 +1,210 @@
+// Annotation through the widgets (the paper's Fig. 3): freeze, click a segment in the camera
+// view, choose a candidate in the panel; the label store's row holds the similarities the core
+// computed; undo removes it; the queue of uncertain decisions stops the replay.
+
+#include <memory>
+
+#include <QAction>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+#include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/pipeline/matcher_choice.hpp>
+#include <anchorlab/pipeline/scenario_source.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/ui/annotation_panel.hpp>
+#include <anchorlab/ui/camera_view.hpp>
+#include <anchorlab/ui/main_window.hpp>
+#include <anchorlab/ui/replay_controller.hpp>
+
+#include "replay_test_support.hpp"
+
+namespace anchorlab::ui {
+namespace {
+
+using test::kTimeoutMs;
+
+/// The window on the shipped shell game (true masks, the shipped matcher, no reasoner) with a
+/// new label store.
+struct AnnotatedWindow {
+  AnnotatedWindow()
+      : controller(
+            std::make_unique<pipeline::ScenarioSource>(
+                sim::resolveScenario("shell-game"), std::nullopt, sim::OracleSegmenter::Params{}),
+            {}, pipeline::chooseMatcher("default", {}), 0.0),
+        window(&controller),
+        store_path(dir.filePath(QStringLiteral("labels.sqlite"))) {
+    window.show();
+    QSignalSpy opened(&controller, &ReplayController::labelStoreOpened);
+    window.openLabelStore(store_path, QStringLiteral("ada"));
+    EXPECT_TRUE(opened.wait(kTimeoutMs));
+  }
+
+  QAction* action(const char* name) { return window.findChild<QAction*>(QString(name)); }
+  AnnotationPanel& panel() { return *window.annotationPanel(); }
+  QTableWidget& table() { return *panel().findChild<QTableWidget*>("candidate_table"); }
+
+  /// Plays until `time_s`, then freezes, and waits until the frozen frame is shown.
+  void playAndFreeze(double time_s) {
+    controller.play();
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return window.latestSnapshot() && window.latestSnapshot()->time_s >= time_s; },
+        kTimeoutMs * 3));
+    action("freeze_action")->trigger();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !controller.isPlaying(); }, kTimeoutMs));
+    QTest::qWait(3 * MainWindow::kRenderIntervalMs);
+    ASSERT_EQ(window.shownSnapshot(), window.latestSnapshot());
+  }
+
+  /// Clicks in the middle of the segment of the frozen frame's percept `index`.
+  QString clickSegment(std::size_t index) {
+    const SnapshotPtr frozen = window.latestSnapshot();
+    const pipeline::PerceptOutline& outline = frozen->view->outlines.at(index);
+    const QPointF centre((outline.box.x + outline.box.br().x) / 2.0,
+                         (outline.box.y + outline.box.br().y) / 2.0);
+    CameraView& camera = *window.cameraView();
+    const QPoint at = camera.imageToWidget(centre).toPoint();
+    EXPECT_EQ(camera.perceptAt(at).toStdString(), outline.percept_id);
+    QTest::mouseClick(&camera, Qt::LeftButton, Qt::NoModifier, at);
+    return QString::fromStdString(outline.percept_id);
+  }
+
+  std::vector<learning::LabelRow> storedRows() const {
+    return learning::LabelStore::open(store_path.toStdString()).rows();
+  }
+
+  QTemporaryDir dir;
+  ReplayController controller;
+  MainWindow window;
+  QString store_path;
+};
+
+TEST(Annotation, ChoosingACandidateStoresThePairAndUndoRemovesIt) {
+  AnnotatedWindow f;
+  f.playAndFreeze(1.0);
+  ASSERT_TRUE(f.window.isFrozen());
+  const SnapshotPtr frozen = f.window.latestSnapshot();
+  // A percept the matcher re-acquired: it has anchors to choose from.
+  std::size_t index = 0;
+  while (frozen->percepts.at(index).action != anchoring::AnchoringAction::kReacquire) {
+    ++index;
+  }
+  const QString percept = f.clickSegment(index);
+  EXPECT_EQ(f.window.cameraView()->selectedPercept(), percept);
+  EXPECT_EQ(f.panel().segment(), percept);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.table().rowCount() > 0; }, kTimeoutMs));
+  const CandidateList shown = f.panel().candidates();
+  ASSERT_GE(shown.size(), 2u) << "three cups and a block: several anchors to choose from";
+  EXPECT_EQ(f.table().rowCount(), static_cast<int>(shown.size()));
+
+  // The person picks the second candidate (not the matcher's choice).
+  const std::string chosen = shown[1].anchor_id;
+  QSignalSpy annotated(&f.controller, &ReplayController::frameAnnotated);
+  QTest::mouseClick(f.table().viewport(), Qt::LeftButton, Qt::NoModifier,
+                    f.table().visualItemRect(f.table().item(1, 1)).center());
+  ASSERT_TRUE(annotated.wait(kTimeoutMs));
+  const SnapshotPtr redecided = f.window.latestSnapshot();
+  EXPECT_EQ(redecided->frame, frozen->frame);
+  EXPECT_EQ(redecided->percepts.at(index).anchor_id, chosen);
+  EXPECT_EQ(f.window.history().find(frozen->frame), redecided);
+
+  // One row per candidate shown, the chosen pair 1, each with the core's similarities.
+  const std::vector<learning::LabelRow> rows = f.storedRows();
+  ASSERT_EQ(rows.size(), shown.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].anchor_id, shown[i].anchor_id);
+    EXPECT_EQ(rows[i].similarities, shown[i].similarities);
+    EXPECT_EQ(rows[i].label, shown[i].anchor_id == chosen ? 1 : 0);
+    EXPECT_EQ(rows[i].percept_id, percept.toStdString());
+    EXPECT_EQ(rows[i].annotator, "ada");
+    EXPECT_DOUBLE_EQ(rows[i].frame_time_s, frozen->time_s);
+    EXPECT_DOUBLE_EQ(rows[i].k_s, f.panel().windowS());
+  }
+  // The re-acquire the annotation made computed the same pair again, independently.
+  for (const anchoring::AnchoringEvent& event : redecided->events) {
+    if (event.percept_id == percept.toStdString()) {
+      ASSERT_TRUE(event.pair.has_value());
+      EXPECT_EQ(event.pair->similarities, shown[1].similarities);
+    }
+  }
+  EXPECT_TRUE(f.panel().countsText().contains(QStringLiteral("1 decisions")));
+
+  // Undo: the rows go, and the percept is the matcher's again.
+  f.action("undo_decision_action")->trigger();
+  ASSERT_TRUE(annotated.wait(kTimeoutMs));
+  EXPECT_TRUE(f.storedRows().empty());
+  EXPECT_EQ(f.window.latestSnapshot()->percepts.at(index).anchor_id,
+            frozen->percepts.at(index).anchor_id);
+  // Redo stores it again.
+  f.action("redo_decision_action")->trigger();
+  ASSERT_TRUE(annotated.wait(kTimeoutMs));
+  EXPECT_EQ(f.storedRows().size(), shown.size());
+}
+
+TEST(Annotation, NewObjectLabelsEveryPairZeroAndAcquires) {
+  AnnotatedWindow f;
+  f.playAndFreeze(1.0);
+  const SnapshotPtr frozen = f.window.latestSnapshot();
+  const QString percept = f.clickSegment(0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.table().rowCount() > 0; }, kTimeoutMs));
+  const std::size_t shown = f.panel().candidates().size();
+  QSignalSpy annotated(&f.controller, &ReplayController::frameAnnotated);
+  QTest::keyClick(&f.window, Qt::Key_N);
+  ASSERT_TRUE(annotated.wait(kTimeoutMs));
+  const auto rows = f.storedRows();
+  ASSERT_EQ(rows.size(), shown);
+  for (const learning::LabelRow& row : rows) {
+    EXPECT_EQ(row.label, 0);
+  }
+  const pipeline::PerceptOutcome& outcome = f.window.latestSnapshot()->percepts.at(0);
+  EXPECT_EQ(outcome.action, anchoring::AnchoringAction::kAcquire);
+  EXPECT_EQ(f.window.latestSnapshot()->anchors.size(), frozen->anchors.size() + 1);
+}
+
+TEST(Annotation, NumberKeysChooseAndAStaleStoreIsRefused) {
+  AnnotatedWindow f;
+  f.playAndFreeze(0.5);
+  f.clickSegment(0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.table().rowCount() > 0; }, kTimeoutMs));
+  const std::string first = f.panel().candidates()[0].anchor_id;
+  QSignalSpy annotated(&f.controller, &ReplayController::frameAnnotated);
+  QTest::keyClick(&f.window, Qt::Key_1);
+  ASSERT_TRUE(annotated.wait(kTimeoutMs));
+  EXPECT_EQ(f.storedRows().at(0).label, f.storedRows().at(0).anchor_id == first ? 1 : 0);
+
+  // A file that is not a label store: a one-line reason, the store in use stays, file intact.
+  const QString junk = f.dir.filePath(QStringLiteral("junk.sqlite"));
+  {
+    QFile file(junk);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("not a database at all, just some text\n");
+  }
+  QSignalSpy failed(&f.controller, &ReplayController::annotationFailed);
+  f.window.openLabelStore(junk, QStringLiteral("ada"));
+  ASSERT_TRUE(failed.wait(kTimeoutMs));
+  EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("junk.sqlite")));
+  QFile file(junk);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  EXPECT_EQ(file.readAll(), QByteArray("not a database at all, just some text\n"));
+  EXPECT_TRUE(f.panel().message().contains(QStringLiteral("junk.sqlite")));
+}
+
+TEST(Annotation, TheUncertainQueueStopsAtADecisionNearTheBoundary) {
+  AnnotatedWindow f;
+  QSignalSpy stopped(&f.controller, &ReplayController::stoppedAtUncertain);
+  // A margin wider than any score: the first frame with a pair stops.
+  f.controller.setStopAtUncertain(true, 1000.0);
+  f.controller.play();
+  ASSERT_TRUE(stopped.wait(kTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !f.panel().segment().isEmpty(); }, kTimeoutMs));
+  EXPECT_TRUE(f.window.isFrozen());
+  EXPECT_EQ(f.panel().segment(), stopped.at(0).at(1).toString());
+  EXPECT_EQ(f.window.latestSnapshot()->frame, stopped.at(0).at(0).toULongLong());
+}
+
+}  // namespace
+}  // namespace anchorlab::ui

@@ -1,0 +1,253 @@
+// The main window's annotation wiring (the paper's Fig. 3): freeze, a click on a segment, its
+// best anchors in the annotation panel, the person's choice, undo / redo and the queue of
+// uncertain decisions. The decisions themselves are made on the worker
+// (pipeline::AnnotationSession); construction and playback are in main_window.cpp and
+// main_window_playback.cpp.
+
+#include <cmath>
+#include <limits>
+
+#include <QAction>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QStatusBar>
+
+#include <anchorlab/ui/annotation_panel.hpp>
+#include <anchorlab/ui/camera_view.hpp>
+#include <anchorlab/ui/event_log_model.hpp>
+#include <anchorlab/ui/main_window.hpp>
+#include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/timeline_widget.hpp>
+
+namespace anchorlab::ui {
+
+void MainWindow::createAnnotation() {
+  annotation_panel_ = new AnnotationPanel;
+  annotation_panel_->setObjectName(QStringLiteral("annotation_panel"));
+  auto* dock = new QDockWidget(tr("Annotation"), this);
+  dock->setObjectName(QStringLiteral("annotation_dock"));
+  dock->setWidget(annotation_panel_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  tabifyDockWidget(findChild<QDockWidget*>(QStringLiteral("query_dock")), dock);
+
+  auto* menu = menuBar()->addMenu(tr("&Annotate"));
+  menu->addAction(tr("&Label store…"), this, &MainWindow::chooseStoreFile);
+  menu->addAction(findChild<QAction*>(QStringLiteral("freeze_action")));
+  const auto add = [&](const char* name, const QString& text, const QKeySequence& key,
+                       const QString& tip, auto slot) {
+    auto* action = new QAction(text, this);
+    action->setObjectName(QString::fromLatin1(name));
+    action->setShortcut(key);
+    action->setToolTip(tip);
+    connect(action, &QAction::triggered, this, slot);
+    menu->addAction(action);
+    return action;
+  };
+  add("new_object_action", tr("New object"), QKeySequence(Qt::Key_N),
+      tr("The selected segment is a new object: every pair 0, acquire (N)"),
+      &MainWindow::chooseNewObject);
+  add("next_uncertain_action", tr("Next uncertain segment"), QKeySequence(Qt::Key_U),
+      tr("Select the segment whose matcher score is nearest the boundary (U)"),
+      &MainWindow::selectNextUncertain);
+  add("undo_decision_action", tr("Undo decision"), QKeySequence(Qt::CTRL | Qt::Key_Z),
+      tr("Remove the last decision's labels and revert its anchoring (Ctrl+Z)"),
+      [this] { controller_->undoAnnotation(); });
+  add("redo_decision_action", tr("Redo decision"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
+      tr("Store the last undone decision again and re-apply it (Ctrl+Shift+Z)"),
+      [this] { controller_->redoAnnotation(); });
+  QMenu* choose = menu->addMenu(tr("Choose candidate"));
+  for (int i = 1; i <= 9; ++i) {
+    auto* action = new QAction(tr("Candidate %1").arg(i), this);
+    action->setObjectName(QStringLiteral("choose_candidate_%1").arg(i));
+    action->setShortcut(QKeySequence(Qt::Key_0 + i));
+    action->setToolTip(tr("The selected segment is the %1-th candidate (%1)").arg(i));
+    connect(action, &QAction::triggered, this, [this, i] { chooseCandidate(i - 1); });
+    choose->addAction(action);
+  }
+
+  connect(annotation_panel_, &AnnotationPanel::candidateChosen, this, [this](const QString& id) {
+    const CandidateList& shown = annotation_panel_->candidates();
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      if (QString::fromStdString(shown[i].anchor_id) == id) {
+        chooseCandidate(static_cast<int>(i));
+      }
+    }
+  });
+  connect(annotation_panel_, &AnnotationPanel::newObjectChosen, this, &MainWindow::chooseNewObject);
+  connect(annotation_panel_, &AnnotationPanel::candidateQueryChanged, this,
+          &MainWindow::requestCandidates);
+  connect(annotation_panel_, &AnnotationPanel::undoRequested, controller_,
+          &ReplayController::undoAnnotation);
+  connect(annotation_panel_, &AnnotationPanel::redoRequested, controller_,
+          &ReplayController::redoAnnotation);
+  connect(annotation_panel_, &AnnotationPanel::nextUncertainRequested, this,
+          &MainWindow::selectNextUncertain);
+  connect(annotation_panel_, &AnnotationPanel::stopAtUncertainChanged, controller_,
+          &ReplayController::setStopAtUncertain);
+  connect(annotation_panel_, &AnnotationPanel::openStoreRequested, this,
+          &MainWindow::chooseStoreFile);
+
+  connect(camera_view_, &CameraView::perceptClicked, this, [this](const QString& percept_id) {
+    if (isFrozen()) {
+      selectSegment(percept_id);
+    }
+  });
+  connect(camera_view_, &CameraView::backgroundClicked, this, [this] {
+    // The paper's "click elsewhere": the selected segment is none of the candidates.
+    if (isFrozen() && !annotation_panel_->segment().isEmpty()) {
+      chooseNewObject();
+    }
+  });
+  connect(controller_, &ReplayController::candidatesReady, this, &MainWindow::onCandidates);
+  connect(controller_, &ReplayController::frameAnnotated, this, &MainWindow::onFrameAnnotated);
+  connect(controller_, &ReplayController::stoppedAtUncertain, this,
+          &MainWindow::onStoppedAtUncertain);
+  connect(controller_, &ReplayController::annotationCountsChanged, annotation_panel_,
+          &AnnotationPanel::setCounts);
+  connect(controller_, &ReplayController::labelStoreOpened, this, [this](const QString& path) {
+    annotation_panel_->setStore(path, annotator_);
+    annotation_panel_->showMessage(tr("Label store open: freeze (F) and click a segment"));
+  });
+  connect(controller_, &ReplayController::annotationFailed, this, [this](const QString& message) {
+    annotating_percept_.clear();
+    annotation_panel_->showMessage(message, true);
+  });
+}
+
+void MainWindow::openLabelStore(const QString& path, const QString& annotator) {
+  annotator_ = annotator;
+  const QString session = tr("%1 %2").arg(QString::fromStdString(controller_->sourceName()),
+                                          QDateTime::currentDateTime().toString(Qt::ISODate));
+  controller_->openLabelStore(path, annotator, session);
+}
+
+void MainWindow::chooseStoreFile() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Label store (opened, or created when new)"), QDir::home().filePath("labels.sqlite"),
+      tr("Label stores (*.sqlite *.db)"), nullptr, QFileDialog::DontConfirmOverwrite);
+  if (!path.isEmpty()) {
+    openLabelStore(path,
+                   annotator_.isEmpty() ? qEnvironmentVariable("USER", "anonymous") : annotator_);
+  }
+}
+
+bool MainWindow::isFrozen() const {
+  return freeze_action_->isChecked();
+}
+
+void MainWindow::selectSegment(const QString& percept_id) {
+  camera_view_->setSelectedPercept(percept_id);
+  annotation_panel_->setSegment(percept_id);
+  requestCandidates();
+}
+
+void MainWindow::requestCandidates() {
+  const QString percept_id = annotation_panel_->segment();
+  if (percept_id.isEmpty() || !latest_) {
+    return;
+  }
+  controller_->requestCandidates(latest_->frame, percept_id, annotation_panel_->candidateCount(),
+                                 annotation_panel_->windowS());
+}
+
+void MainWindow::onCandidates(const QString& percept_id, const CandidateList& candidates) {
+  if (percept_id != annotation_panel_->segment() || !latest_) {
+    return;  // an answer for a segment since deselected
+  }
+  annotation_panel_->showCandidates(candidates, *latest_, thumbnails_);
+  annotation_panel_->showMessage(
+      tr("Click the anchor %1 is, a number key, or N for a new object").arg(percept_id));
+}
+
+void MainWindow::chooseCandidate(int index) {
+  const CandidateList& shown = annotation_panel_->candidates();
+  if (!isFrozen() || !latest_ || index < 0 || index >= static_cast<int>(shown.size())) {
+    return;
+  }
+  annotating_percept_ = annotation_panel_->segment();
+  const double k = annotation_panel_->windowS();
+  controller_->annotate(latest_->frame, annotating_percept_, shown,
+                        QString::fromStdString(shown[static_cast<std::size_t>(index)].anchor_id),
+                        k < 0.0 ? std::numeric_limits<double>::infinity() : k);
+}
+
+void MainWindow::chooseNewObject() {
+  if (!isFrozen() || !latest_ || annotation_panel_->segment().isEmpty()) {
+    return;
+  }
+  annotating_percept_ = annotation_panel_->segment();
+  const double k = annotation_panel_->windowS();
+  controller_->annotate(latest_->frame, annotating_percept_, annotation_panel_->candidates(), {},
+                        k < 0.0 ? std::numeric_limits<double>::infinity() : k);
+}
+
+void MainWindow::onFrameAnnotated(const SnapshotPtr& snapshot) {
+  history_.add(snapshot);  // replaces the frame's earlier snapshot
+  latest_ = snapshot;
+  if (annotated_frame_ != snapshot->frame) {
+    annotated_segments_.clear();
+    annotated_frame_ = snapshot->frame;
+  }
+  if (!annotating_percept_.isEmpty()) {
+    annotated_segments_.insert(annotating_percept_);
+  }
+  for (const pipeline::PerceptOutcome& outcome : snapshot->percepts) {
+    if (QString::fromStdString(outcome.percept_id) != annotating_percept_) {
+      continue;
+    }
+    for (const anchoring::AnchoringEvent& event : snapshot->events) {
+      if (event.percept_id == outcome.percept_id) {
+        event_model_->appendEvents({event});
+        timeline_->addEvents({event});
+      }
+    }
+    annotation_panel_->showMessage(
+        tr("%1 is %2 (%3); labels stored")
+            .arg(annotating_percept_, QString::fromStdString(outcome.anchor_id),
+                 QString::fromLatin1(anchoring::anchoringActionName(outcome.action))));
+  }
+  if (annotating_percept_.isEmpty()) {
+    annotation_panel_->showMessage(tr("Frame %1 re-decided").arg(snapshot->frame + 1));
+  }
+  annotating_percept_.clear();
+  camera_view_->setSelectedPercept({});
+  annotation_panel_->setSegment({});
+  showLive();
+}
+
+void MainWindow::onStoppedAtUncertain(qulonglong frame, const QString& percept_id) {
+  // The queue of uncertain decisions: freeze on the frame and select the segment.
+  freeze_action_->setChecked(true);
+  toggleFreeze();
+  annotation_panel_->showMessage(
+      tr("Stopped at frame %1: %2's pair scored near the boundary").arg(frame + 1).arg(percept_id));
+  selectSegment(percept_id);
+}
+
+void MainWindow::selectNextUncertain() {
+  if (!isFrozen() || !latest_) {
+    return;
+  }
+  QString closest;
+  double closest_score = std::numeric_limits<double>::infinity();
+  for (const anchoring::AnchoringEvent& event : latest_->events) {
+    const QString percept = QString::fromStdString(event.percept_id);
+    const bool annotated =
+        annotated_frame_ == latest_->frame && annotated_segments_.contains(percept);
+    if (event.pair && !percept.isEmpty() && std::abs(event.pair->score) < closest_score &&
+        percept != annotation_panel_->segment() && !annotated) {
+      closest_score = std::abs(event.pair->score);
+      closest = QString::fromStdString(event.percept_id);
+    }
+  }
+  if (closest.isEmpty()) {
+    annotation_panel_->showMessage(tr("No segment left to annotate in this frame"));
+    return;
+  }
+  selectSegment(closest);
+}
+
+}  // namespace anchorlab::ui

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QTimer>
+
+#include <anchorlab/anchoring/anchoring_system.hpp>
+#include <anchorlab/pipeline/annotation_session.hpp>
+#include <anchorlab/pipeline/percept_source.hpp>
+#include <anchorlab/pipeline/reasoner.hpp>
+#include <anchorlab/pipeline/replay_runner.hpp>
+#include <anchorlab/ui/snapshot_types.hpp>
+
+namespace anchorlab::ui {
+
+/// The half of ReplayController that lives on the worker thread: it owns the source, the
+/// anchoring system, the replay runner, the reasoner and the annotation session. Only ever
+/// touched from that thread (after construction), so it needs no locks; it reports through
+/// signals that the controller receives queued. Internal to anchorlab_ui.
+class ReplayWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  using ReasonerFactory = std::function<std::shared_ptr<pipeline::Reasoner>()>;
+
+  ReplayWorker(std::unique_ptr<pipeline::PerceptSource> source,
+               anchoring::AnchoringSystem::Params params,
+               std::shared_ptr<const anchoring::Matcher> matcher, double speed);
+  ~ReplayWorker() override;
+
+  void play();
+  void pause();
+  void step();
+  void restart(quint64 generation);
+  void replaceSource(std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> source,
+                     quint64 generation);
+  void setReasonerFactory(ReasonerFactory factory);
+  void setQuery(const QString& goal);
+  void setSpeed(double speed);
+  /// The matcher of the next frame, and of every run after a restart.
+  void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher);
+
+  /// Annotation (ReplayController's documentation says what each does).
+  void openLabelStore(const QString& path, const pipeline::AnnotationSession::Params& params);
+  void requestCandidates(std::size_t frame, const QString& percept_id, int count,
+                         double window_k_s);
+  void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
+                const std::optional<std::string>& chosen, double k_s);
+  void undoAnnotation();
+  void redoAnnotation();
+  void setStopAtUncertain(bool on, double margin);
+
+ signals:
+  void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
+  void finishedRun(quint64 generation);
+  void failedWith(quint64 generation, QString message);
+  void queryAnswered(QString goal, QStringList answers, QString error);
+  void playingChanged(bool playing);
+  void matcherChanged(QString description);
+  void labelStoreOpened(QString path);
+  void annotationFailed(QString message);
+  void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
+  void frameAnnotated(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
+  void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
+                               bool can_redo);
+  void stoppedAtUncertain(quint64 generation, qulonglong frame, QString percept_id);
+
+ private:
+  void resetSystem();
+  void setPlaying(bool playing);
+  void restartClock(double origin_stream_s);
+  int delayToNextMs() const;
+  void playNext();
+  bool processOne();
+  void answerQuery();
+  void reportCounts();
+  /// False (with annotationFailed) when there is no store or `frame` is not the newest.
+  bool canAnnotate(std::size_t frame);
+  /// The percept of the newest frame whose best pair scored within the margin of the decision
+  /// boundary, the closest one; empty if none.
+  QString uncertainPercept(const anchoring::FrameDecision& decision) const;
+
+  std::unique_ptr<pipeline::PerceptSource> source_;
+  anchoring::AnchoringSystem::Params params_;
+  std::shared_ptr<const anchoring::Matcher> matcher_;
+  std::unique_ptr<anchoring::AnchoringSystem> system_;
+  std::unique_ptr<pipeline::ReplayRunner> runner_;
+  std::unique_ptr<pipeline::AnnotationSession> annotation_;
+  QTimer timer_{this};
+  QElapsedTimer clock_;
+  double clock_origin_s_ = 0.0;
+  double last_time_s_ = 0.0;
+  double speed_ = 1.0;
+  bool playing_ = false;
+  quint64 generation_ = 0;
+  ReasonerFactory reasoner_factory_;
+  QString query_;
+  bool reasoner_pending_ = false;
+  bool stop_at_uncertain_ = false;
+  double uncertain_margin_ = 0.25;
+};
+
+}  // namespace anchorlab::ui
