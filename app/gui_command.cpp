@@ -61,6 +61,11 @@ void configureParser(QCommandLineParser& parser) {
                     "With --screenshot: also save the anchors of the frame shown to FILE (JSON, "
                     "resources/schemas/anchors.schema.json).",
                     "FILE"});
+  parser.addOption({"labels",
+                    "Label store (SQLite, created when absent) the window's annotation writes "
+                    "to; Annotate ▸ Label store… chooses one too.",
+                    "FILE"});
+  parser.addOption({"annotator", "Name written with every label (default: $USER).", "NAME"});
   parser.addOption({"query",
                     "Fill the window's query box with GOAL (e.g. 'under(block-1, C)'), asked "
                     "after every frame.",
@@ -197,6 +202,11 @@ int guiCommand(int argc, char** argv) {
     }
     if (parser.isSet("query")) {
       window.askQuery(parser.value("query"));
+    }
+    if (parser.isSet("labels")) {
+      window.openLabelStore(parser.value("labels"),
+                            parser.isSet("annotator") ? parser.value("annotator")
+                                                      : qEnvironmentVariable("USER", "anonymous"));
     }
     int exit_code = 0;
     if (parser.isSet("screenshot")) {

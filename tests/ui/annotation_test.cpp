@@ -101,6 +101,9 @@ TEST(Annotation, ChoosingACandidateStoresThePairAndUndoRemovesIt) {
   ASSERT_GE(shown.size(), 2u) << "three cups and a block: several anchors to choose from";
   EXPECT_EQ(f.table().rowCount(), static_cast<int>(shown.size()));
 
+  if (const QString grab = qEnvironmentVariable("ANCHORLAB_UI_GRAB_ANNOTATION"); !grab.isEmpty()) {
+    f.window.grab().save(grab);  // for the README's screenshot, taken under Xvfb
+  }
   // The person picks the second candidate (not the matcher's choice).
   const std::string chosen = shown[1].anchor_id;
   QSignalSpy annotated(&f.controller, &ReplayController::frameAnnotated);
@@ -191,6 +194,14 @@ TEST(Annotation, NumberKeysChooseAndAStaleStoreIsRefused) {
   ASSERT_TRUE(file.open(QIODevice::ReadOnly));
   EXPECT_EQ(file.readAll(), QByteArray("not a database at all, just some text\n"));
   EXPECT_TRUE(f.panel().message().contains(QStringLiteral("junk.sqlite")));
+
+  // Esc unfreezes: the selection goes and the replay plays on.
+  f.clickSegment(0);
+  QTest::keyClick(&f.window, Qt::Key_Escape);
+  EXPECT_FALSE(f.window.isFrozen());
+  EXPECT_TRUE(f.panel().segment().isEmpty());
+  EXPECT_TRUE(f.window.cameraView()->selectedPercept().isEmpty());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return f.controller.isPlaying(); }, kTimeoutMs));
 }
 
 TEST(Annotation, TheUncertainQueueStopsAtADecisionNearTheBoundary) {

@@ -13,7 +13,7 @@ namespace anchorlab::ui {
 class AnchorThumbnails {
  public:
   /// Edge of a thumbnail, pixels.
-  static constexpr int kSize = 56;
+  static constexpr int kSize = 40;
 
   /// Takes the percepts of `snapshot` that re-acquired or acquired an anchor, when the
   /// snapshot carries images.

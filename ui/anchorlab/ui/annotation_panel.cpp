@@ -89,6 +89,9 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setToolTip(tr("Click the anchor the segment is (or press its number)"));
   table_->horizontalHeader()->setStretchLastSection(true);
+  // Room for the default three candidates without scrolling.
+  table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() +
+                           3 * (AnchorThumbnails::kSize + 6) + 4);
   connect(table_, &QTableWidget::cellClicked, this, [this](int row, int) {
     if (row >= 0 && row < static_cast<int>(candidates_.size())) {
       emit candidateChosen(

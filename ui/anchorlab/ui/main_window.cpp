@@ -304,7 +304,7 @@ void MainWindow::createViews() {
   // The map and the 3-D view share the right column; the camera view keeps most of the width.
   resizeDocks({map_dock, scene_dock}, {1, 1}, Qt::Vertical);
   resizeDocks({map_dock}, {520}, Qt::Horizontal);
-  resizeDocks({log_dock}, {240}, Qt::Vertical);
+  resizeDocks({log_dock}, {300}, Qt::Vertical);
 
   timeline_ = new TimelineWidget;
   timeline_->setObjectName(QStringLiteral("timeline"));

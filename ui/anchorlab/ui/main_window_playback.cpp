@@ -218,11 +218,15 @@ void MainWindow::togglePlay() {
 void MainWindow::toggleFreeze() {
   if (freeze_action_->isChecked()) {
     controller_->pause();
-    statusBar()->showMessage(
-        tr("Frozen: the source is paused on this frame (Esc or Space "
-           "resumes)"));
+    // Annotation works on the newest frame, the one the system just decided.
+    showLive();
+    statusBar()->showMessage(tr("Frozen (Esc resumes)"));
+    annotation_panel_->setFrozen(true, latest_ ? latest_->frame + 1 : 0);
+    findChild<QDockWidget*>(QStringLiteral("annotation_dock"))->raise();
   } else {
     statusBar()->clearMessage();
+    camera_view_->setSelectedPercept({});
+    annotation_panel_->setFrozen(false, 0);
     showLive();
     controller_->play();
   }
