@@ -9,6 +9,7 @@ add_executable(anchorlab
   run_command.cpp
   config_command.cpp
   label_command.cpp
+  labels_command.cpp
   train_command.cpp
   record_command.cpp
   train_classifier_command.cpp

@@ -37,6 +37,8 @@ void configureParser(QCommandLineParser& parser) {
       "  config  check a configuration and print every key in force (anchorlab config --help)\n"
       "  label   label decisions on simulated scenarios into a label store (anchorlab label "
       "--help)\n"
+      "  labels  a label store's contents; CSV import / export, merging (anchorlab labels "
+      "--help)\n"
       "  train   train and evaluate matchers on label stores (anchorlab train --help)\n"
       "  train-classifier  train and evaluate the feature classifier on labelled segments "
       "(anchorlab train-classifier --help)\n"

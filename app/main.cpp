@@ -9,6 +9,7 @@
 #include "eval_reasoning_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
+#include "labels_command.hpp"
 #include "record_command.hpp"
 #include "run_command.hpp"
 #include "train_classifier_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
       {"run", anchorlab::app::runCommand},
       {"config", anchorlab::app::configCommand},
       {"label", anchorlab::app::labelCommand},
+      {"labels", anchorlab::app::labelsCommand},
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
       {"record", anchorlab::app::recordCommand},

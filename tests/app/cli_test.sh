@@ -129,6 +129,29 @@ check "corrupt label store: one line" one_line "$work/err"
 "$anchorlab" label --scenario simple-occlusion --out "$work/junk.sqlite" >/dev/null 2>"$work/err"
 check "corrupt label store: not overwritten" cmp -s "$work/junk.sqlite" "$work/junk.copy"
 
+# labels: what a store holds, CSV round trip, merging, and the refusals.
+"$anchorlab" labels "$work/labels.sqlite" >"$work/labels_info.out" 2>&1
+check "labels exits 0" [ $? -eq 0 ]
+check "labels counts decisions and the class balance" grep -qE "^$work/labels.sqlite: [0-9]+ decisions, [0-9]+ labels \([0-9]+ match, [0-9]+ no match\)" "$work/labels_info.out"
+check "labels names the annotators" contains "$work/labels_info.out" "annotators: oracle"
+decisions=$(sed -n 's/^.*: \([0-9]*\) decisions.*$/\1/p' "$work/labels_info.out" | head -1)
+"$anchorlab" labels "$work/copy.sqlite" --import-csv "$work/labels.csv" --merge "$work/labels.sqlite" --export-csv "$work/copy.csv" >"$work/labels_copy.out" 2>&1
+check "labels --import-csv --merge exits 0" [ $? -eq 0 ]
+check "labels imported every decision" contains "$work/labels_copy.out" "imported $decisions decisions"
+check "labels merged every decision" contains "$work/labels_copy.out" "merged $decisions decisions"
+check "labels --export-csv writes both" contains "$work/labels_copy.out" "exported $((2 * decisions)) decisions"
+"$anchorlab" labels "$work/copy.sqlite" --merge "$work/copy.sqlite" >/dev/null 2>"$work/err"
+check "labels refuses to merge a store into itself" contains "$work/err" "into itself"
+"$anchorlab" labels "$work/junk.sqlite" >/dev/null 2>"$work/err"
+check "labels: a corrupt store is one line" one_line "$work/err"
+check "labels: a corrupt store is left as it was" cmp -s "$work/junk.sqlite" "$work/junk.copy"
+printf 'decision_id,annotator\n1,ada\n' >"$work/short.csv"
+cp "$work/copy.sqlite" "$work/copy.before"
+"$anchorlab" labels "$work/copy.sqlite" --import-csv "$work/short.csv" >/dev/null 2>"$work/err"
+check "labels: a malformed CSV names the file" contains "$work/err" "$work/short.csv"
+"$anchorlab" labels "$work/copy.sqlite" >"$work/labels_after.out" 2>&1
+check "labels: a malformed CSV adds nothing" contains "$work/labels_after.out" "$((2 * decisions)) decisions"
+
 # A percept file given by path, and a plain OpenCV SVM as the matcher.
 "$make_models" "$work" || failed=$((failed + 1))
 "$anchorlab" run --percepts "$source_dir/resources/sequences/tabletop.jsonl" \
