@@ -146,6 +146,20 @@ TEST(Annotation, ChoosingACandidateStoresThePairAndUndoRemovesIt) {
   f.action("redo_decision_action")->trigger();
   ASSERT_TRUE(annotated.wait(kTimeoutMs));
   EXPECT_EQ(f.storedRows().size(), shown.size());
+
+  // The open store exports as CSV, and a CSV imports back (all its decisions again).
+  QSignalSpy message(&f.controller, &ReplayController::labelStoreMessage);
+  const QString csv = f.dir.filePath(QStringLiteral("labels.csv"));
+  f.controller.exportLabels(csv);
+  ASSERT_TRUE(message.wait(kTimeoutMs));
+  EXPECT_FALSE(message.at(0).at(1).toBool()) << message.at(0).at(0).toString().toStdString();
+  f.controller.importLabels(csv);
+  ASSERT_TRUE(message.wait(kTimeoutMs));
+  EXPECT_TRUE(message.at(1).at(0).toString().startsWith(QStringLiteral("imported 1 decisions")));
+  EXPECT_EQ(f.storedRows().size(), 2 * shown.size());
+  f.controller.mergeLabels(f.store_path);
+  ASSERT_TRUE(message.wait(kTimeoutMs));
+  EXPECT_TRUE(message.at(2).at(1).toBool());  // a store cannot merge into itself
 }
 
 TEST(Annotation, NewObjectLabelsEveryPairZeroAndAcquires) {

@@ -89,6 +89,8 @@ class AnnotationSession {
 
   Counts counts() const;
   const learning::LabelStore& store() const { return store_; }
+  /// For CSV import, export and merging; the session's own decisions are unaffected.
+  learning::LabelStore& store() { return store_; }
 
  private:
   struct Made {

@@ -35,6 +35,28 @@ void MainWindow::createAnnotation() {
 
   auto* menu = menuBar()->addMenu(tr("&Annotate"));
   menu->addAction(tr("&Label store…"), this, &MainWindow::chooseStoreFile);
+  menu->addAction(tr("&Export labels as CSV…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the labels as"), QStringLiteral("labels.csv"), tr("CSV (*.csv)"));
+    if (!path.isEmpty()) {
+      controller_->exportLabels(path);
+    }
+  });
+  menu->addAction(tr("&Import labels from CSV…"), this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import labels"), QString(), tr("CSV (*.csv)"));
+    if (!path.isEmpty()) {
+      controller_->importLabels(path);
+    }
+  });
+  menu->addAction(tr("&Merge another label store…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Merge a label store"), QString(),
+                                                      tr("Label stores (*.sqlite *.db)"));
+    if (!path.isEmpty()) {
+      controller_->mergeLabels(path);
+    }
+  });
+  menu->addSeparator();
   menu->addAction(findChild<QAction*>(QStringLiteral("freeze_action")));
   const auto add = [&](const char* name, const QString& text, const QKeySequence& key,
                        const QString& tip, auto slot) {
@@ -102,6 +124,8 @@ void MainWindow::createAnnotation() {
     }
   });
   connect(controller_, &ReplayController::candidatesReady, this, &MainWindow::onCandidates);
+  connect(controller_, &ReplayController::labelStoreMessage, annotation_panel_,
+          &AnnotationPanel::showMessage);
   connect(controller_, &ReplayController::frameAnnotated, this, &MainWindow::onFrameAnnotated);
   connect(controller_, &ReplayController::stoppedAtUncertain, this,
           &MainWindow::onStoppedAtUncertain);

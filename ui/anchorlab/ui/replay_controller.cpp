@@ -52,6 +52,7 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
   connect(worker_, &ReplayWorker::labelStoreOpened, this, &ReplayController::labelStoreOpened);
   connect(worker_, &ReplayWorker::annotationFailed, this, &ReplayController::annotationFailed);
   connect(worker_, &ReplayWorker::candidatesReady, this, &ReplayController::candidatesReady);
+  connect(worker_, &ReplayWorker::labelStoreMessage, this, &ReplayController::labelStoreMessage);
   connect(worker_, &ReplayWorker::annotationCountsChanged, this,
           &ReplayController::annotationCountsChanged);
   connect(worker_, &ReplayWorker::frameAnnotated, this, [this](quint64 generation, SnapshotPtr s) {
@@ -168,6 +169,44 @@ void ReplayController::annotate(std::size_t frame, const QString& percept_id,
       worker_,
       [w = worker_, frame, percept_id, shown, chosen, k_s] {
         w->annotate(frame, percept_id, shown, chosen, k_s);
+      },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::exportLabels(const QString& csv_path) {
+  const std::string path = csv_path.toStdString();
+  QMetaObject::invokeMethod(
+      worker_,
+      [w = worker_, path] {
+        w->withLabelStore([path](learning::LabelStore& store) {
+          store.exportCsv(path);
+          return "exported " + std::to_string(store.decisionCount()) + " decisions to " + path;
+        });
+      },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::importLabels(const QString& csv_path) {
+  const std::string path = csv_path.toStdString();
+  QMetaObject::invokeMethod(
+      worker_,
+      [w = worker_, path] {
+        w->withLabelStore([path](learning::LabelStore& store) {
+          return "imported " + std::to_string(store.importCsv(path)) + " decisions from " + path;
+        });
+      },
+      Qt::QueuedConnection);
+}
+
+void ReplayController::mergeLabels(const QString& other_store) {
+  const std::string path = other_store.toStdString();
+  QMetaObject::invokeMethod(
+      worker_,
+      [w = worker_, path] {
+        w->withLabelStore([path](learning::LabelStore& store) {
+          return "merged " + std::to_string(store.merge(learning::LabelStore::open(path))) +
+                 " decisions from " + path;
+        });
       },
       Qt::QueuedConnection);
 }

@@ -84,6 +84,11 @@ class ReplayController : public QObject {
   /// While playing, stop at each frame with a pair whose matcher score is within `margin` of
   /// the decision boundary (stoppedAtUncertain), so a person labels the uncertain ones.
   void setStopAtUncertain(bool on, double margin);
+  /// Exports the open label store as CSV to `path`, imports a CSV file into it, or merges
+  /// another store into it (all or nothing); labelStoreMessage says what was done or why not.
+  void exportLabels(const QString& csv_path);
+  void importLabels(const QString& csv_path);
+  void mergeLabels(const QString& other_store);
 
   ReplayController(const ReplayController&) = delete;
   ReplayController& operator=(const ReplayController&) = delete;
@@ -128,6 +133,8 @@ class ReplayController : public QObject {
   void labelStoreOpened(QString path);
   /// An annotation request failed (store, percept, write); `message` is one line.
   void annotationFailed(QString message);
+  /// What exportLabels, importLabels or mergeLabels did, or (`error`) why not.
+  void labelStoreMessage(QString message, bool error);
   /// The answer to requestCandidates.
   void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
   /// The newest frame after an annotation, undo or redo.

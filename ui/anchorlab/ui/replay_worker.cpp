@@ -316,6 +316,18 @@ void ReplayWorker::setStopAtUncertain(bool on, double margin) {
   uncertain_margin_ = margin;
 }
 
+void ReplayWorker::withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) {
+  if (!annotation_) {
+    emit labelStoreMessage(tr("Open a label store first (Annotate ▸ Label store…)"), true);
+    return;
+  }
+  try {
+    emit labelStoreMessage(QString::fromStdString(task(annotation_->store())), false);
+  } catch (const std::exception& e) {
+    emit labelStoreMessage(QString::fromUtf8(e.what()), true);
+  }
+}
+
 void ReplayWorker::reportCounts() {
   if (annotation_) {
     emit annotationCountsChanged(annotation_->counts(), annotation_->canUndo(),

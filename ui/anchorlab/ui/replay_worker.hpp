@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,9 @@ class ReplayWorker : public QObject {
   void undoAnnotation();
   void redoAnnotation();
   void setStopAtUncertain(bool on, double margin);
+  /// Runs `task` on the open label store; its result (or the error) comes as
+  /// labelStoreMessage.
+  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task);
 
  signals:
   void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
@@ -70,6 +74,7 @@ class ReplayWorker : public QObject {
   void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
                                bool can_redo);
   void stoppedAtUncertain(quint64 generation, qulonglong frame, QString percept_id);
+  void labelStoreMessage(QString message, bool error);
 
  private:
   void resetSystem();
