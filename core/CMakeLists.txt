@@ -90,6 +90,7 @@ add_library(anchorlab_core STATIC
   anchorlab/anchoring/anchoring_system.cpp
   anchorlab/learning/labelled_pair.cpp
   anchorlab/learning/matcher_trainer.cpp
+  anchorlab/learning/training_run.cpp
   anchorlab/learning/label_store.cpp
   anchorlab/learning/label_store_csv.cpp
   anchorlab/learning/oracle_labeller.cpp

@@ -9,6 +9,7 @@ add_executable(anchorlab_core_tests
   anchoring/matcher_io_test.cpp
   config/config_test.cpp
   learning/matcher_trainer_test.cpp
+  learning/training_run_test.cpp
   learning/label_store_test.cpp
   learning/label_store_kill_test.cpp
   pipeline/percept_sequence_test.cpp

@@ -129,28 +129,53 @@ std::shared_ptr<anchoring::LearnedMatcher> trainMatcher(MatcherKind kind, Featur
   throw std::invalid_argument("the rule matcher is not trained");
 }
 
-anchoring::MatchMetrics evaluateMatcher(const anchoring::Matcher& matcher,
-                                        const std::vector<LabelledPair>& pairs) {
-  anchoring::MatchMetrics metrics;
-  metrics.samples = pairs.size();
+ConfusionCounts& ConfusionCounts::operator+=(const ConfusionCounts& other) {
+  true_positives += other.true_positives;
+  false_positives += other.false_positives;
+  true_negatives += other.true_negatives;
+  false_negatives += other.false_negatives;
+  return *this;
+}
+
+ConfusionCounts countConfusion(const anchoring::Matcher& matcher,
+                               const std::vector<LabelledPair>& pairs) {
+  ConfusionCounts counts;
   if (pairs.empty()) {
-    return metrics;
+    return counts;
   }
   std::vector<double> scores;
   matcher.scoreBatch(anchoring::featureRows(vectorsOf(pairs), matcher.featureSet()), scores);
-  double tp = 0, fp = 0, tn = 0, fn = 0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const bool predicted = scores[i] > 0.0;
     const bool actual = pairs[i].label == 1;
-    (predicted ? (actual ? tp : fp) : (actual ? fn : tn)) += 1;
+    ++(predicted ? (actual ? counts.true_positives : counts.false_positives)
+                 : (actual ? counts.false_negatives : counts.true_negatives));
   }
-  metrics.accuracy = (tp + tn) / static_cast<double>(pairs.size());
+  return counts;
+}
+
+anchoring::MatchMetrics metricsOf(const ConfusionCounts& counts) {
+  anchoring::MatchMetrics metrics;
+  metrics.samples = counts.total();
+  if (metrics.samples == 0) {
+    return metrics;
+  }
+  const auto tp = static_cast<double>(counts.true_positives);
+  const auto fp = static_cast<double>(counts.false_positives);
+  const auto tn = static_cast<double>(counts.true_negatives);
+  const auto fn = static_cast<double>(counts.false_negatives);
+  metrics.accuracy = (tp + tn) / static_cast<double>(metrics.samples);
   metrics.precision = tp + fp > 0 ? tp / (tp + fp) : 0.0;
   metrics.recall = tp + fn > 0 ? tp / (tp + fn) : 0.0;
   metrics.f1 = metrics.precision + metrics.recall > 0
                    ? 2 * metrics.precision * metrics.recall / (metrics.precision + metrics.recall)
                    : 0.0;
   return metrics;
+}
+
+anchoring::MatchMetrics evaluateMatcher(const anchoring::Matcher& matcher,
+                                        const std::vector<LabelledPair>& pairs) {
+  return metricsOf(countConfusion(matcher, pairs));
 }
 
 }  // namespace anchorlab::learning

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -31,6 +32,28 @@ std::shared_ptr<anchoring::LearnedMatcher> trainMatcher(anchoring::MatcherKind k
                                                         anchoring::FeatureSet set,
                                                         const std::vector<LabelledPair>& pairs,
                                                         const TrainingParams& params);
+
+/// How a matcher's decisions (score > 0: match) fall against the labels, counted in pairs; the
+/// match class is the positive one.
+struct ConfusionCounts {
+  std::size_t true_positives = 0;
+  std::size_t false_positives = 0;
+  std::size_t true_negatives = 0;
+  std::size_t false_negatives = 0;
+
+  std::size_t total() const {
+    return true_positives + false_positives + true_negatives + false_negatives;
+  }
+  ConfusionCounts& operator+=(const ConfusionCounts& other);
+};
+
+/// The decisions of `matcher` on `pairs` against their labels.
+ConfusionCounts countConfusion(const anchoring::Matcher& matcher,
+                               const std::vector<LabelledPair>& pairs);
+
+/// Accuracy, and precision / recall / F1 of the match class, from counts (0 where a ratio has
+/// no denominator); `samples` is the total count.
+anchoring::MatchMetrics metricsOf(const ConfusionCounts& counts);
 
 /// Accuracy, and precision / recall / F1 of the match class, of `matcher` on `pairs`.
 anchoring::MatchMetrics evaluateMatcher(const anchoring::Matcher& matcher,
