@@ -5,7 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test Charts)
 
 # OpenCV's config exports plain library names plus an include variable; wrap them in one target.
 add_library(anchorlab_opencv INTERFACE)

@@ -33,13 +33,20 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/scene_camera.cpp
   anchorlab/ui/scene_view.cpp
   anchorlab/ui/main_window_playback.cpp
+  anchorlab/ui/training_job.cpp
+  anchorlab/ui/training_results_model.cpp
+  anchorlab/ui/training_chart.cpp
+  anchorlab/ui/confusion_matrix_view.cpp
+  anchorlab/ui/label_store_list.cpp
+  anchorlab/ui/training_options.cpp
+  anchorlab/ui/training_dialog.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)
 # The Q_OBJECT headers sit next to their sources, so AUTOMOC finds them without a list.
 set_target_properties(anchorlab_ui PROPERTIES AUTOMOC ON)
 target_include_directories(anchorlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(anchorlab_ui
-  PUBLIC anchorlab_core Qt5::Widgets
+  PUBLIC anchorlab_core Qt5::Widgets Qt5::Charts
   PRIVATE anchorlab_warnings VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
           VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::GUISupportQt)
 vtk_module_autoinit(TARGETS anchorlab_ui

@@ -18,10 +18,13 @@ add_executable(anchorlab_ui_tests
   snapshot_history_test.cpp
   pipeline_status_test.cpp
   monitoring_window_test.cpp
+  training_dialog_test.cpp
 )
 # The scene tests look at the builder's VTK camera and props.
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasoning GTest::gtest Qt5::Test
                                                  VTK::RenderingCore anchorlab_warnings)
+# The training dialog's tests write stores of generated labelled pairs.
+target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_test_support)
 add_test(NAME ui_tests COMMAND anchorlab_ui_tests)
 set_tests_properties(ui_tests PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1"
