@@ -1,8 +1,6 @@
 #include "train_command.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -14,10 +12,9 @@
 #include <anchorlab/anchoring/matcher_io.hpp>
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
-#include <anchorlab/common/version.hpp>
 #include <anchorlab/config/stage_params.hpp>
 #include <anchorlab/learning/label_store.hpp>
-#include <anchorlab/learning/matcher_trainer.hpp>
+#include <anchorlab/learning/training_run.hpp>
 
 #include "app_options.hpp"
 
@@ -41,13 +38,6 @@ std::vector<MatcherKind> kindsOf(const std::string& name) {
   return {kind};
 }
 
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
-
 }  // namespace
 
 int trainCommand(const QStringList& arguments) {
@@ -60,10 +50,14 @@ int trainCommand(const QStringList& arguments) {
   parser.addOption({"labels", "Label store(s) to train on; may be given more than once.", "FILE"});
   parser.addOption({"kind", "svm, mlp, knn, bayes or all (default all).", "KIND", "all"});
   parser.addOption({"without-time", "The saved model takes 4 features (no time similarity)."});
-  parser.addOption({"seed", "Seed of the 70/30 split (default 1).", "S", "1"});
+  parser.addOption({"seed", "Seed of the 70/30 split or of the folds (default 1).", "S", "1"});
+  parser.addOption({"folds",
+                    "K-fold cross-validation instead of the 70/30 split; the models saved are "
+                    "then trained on all pairs.",
+                    "K"});
   parser.addOption({"out",
-                    "Save the model of --kind (one kind) trained on the 70 %, with its "
-                    "sidecar.",
+                    "Save the model of --kind (one kind) trained on the 70 % (on all pairs with "
+                    "--folds), with its sidecar.",
                     "MODEL"});
   parser.addOption({"json", "Also write the results as JSON to FILE.", "FILE"});
   parser.addOption({"config", "YAML file laid over the defaults (training.*).", "FILE"});
@@ -92,75 +86,84 @@ int trainCommand(const QStringList& arguments) {
     if (pairs.empty()) {
       throw InputError(sources + ": no labelled pairs");
     }
-    const learning::Split split = learning::splitPairs(pairs, 0.7, seed);
+    learning::TrainingPlan plan;
+    plan.evaluation.seed = seed;
+    plan.params = params.training;
+    if (parser.isSet("folds")) {
+      plan.evaluation.method = learning::Evaluation::Method::kKFold;
+      plan.evaluation.folds = parser.value("folds").toInt(&ok);
+      if (!ok || plan.evaluation.folds < 2) {
+        throw InputError("--folds: expected a whole number ≥ 2");
+      }
+    }
+    const bool k_fold = plan.evaluation.method == learning::Evaluation::Method::kKFold;
     std::size_t positives = 0;
     for (const auto& pair : pairs) {
       positives += static_cast<std::size_t>(pair.label);
     }
-    std::printf(
-        "%zu pairs (%zu match, %zu no match) from %s; 70/30 split, seed %llu: %zu train, "
-        "%zu test\n\n",
-        pairs.size(), positives, pairs.size() - positives, sources.c_str(),
-        static_cast<unsigned long long>(seed), split.train.size(), split.test.size());
+    nlohmann::json document = {{"labels", sources},
+                               {"pairs", pairs.size()},
+                               {"positives", positives},
+                               {"split_seed", seed}};
+    std::printf("%zu pairs (%zu match, %zu no match) from %s; ", pairs.size(), positives,
+                pairs.size() - positives, sources.c_str());
+    if (k_fold) {
+      std::printf("%d-fold cross-validation, seed %llu (models kept are trained on all pairs)\n\n",
+                  plan.evaluation.folds, static_cast<unsigned long long>(seed));
+      document["folds"] = plan.evaluation.folds;
+    } else {
+      // The header's counts only; runTraining makes the same split.
+      const learning::Split split = learning::splitPairs(pairs, 0.7, seed);
+      std::printf("70/30 split, seed %llu: %zu train, %zu test\n\n",
+                  static_cast<unsigned long long>(seed), split.train.size(), split.test.size());
+      document["train"] = split.train.size();
+      document["test"] = split.test.size();
+    }
     std::printf("%-13s | %-23s | %-23s\n", "", "A: with time", "B: without time");
     std::printf("%-13s | %10s %12s | %10s %12s\n", "kind", "accuracy", "F1 (match)", "accuracy",
                 "F1 (match)");
     nlohmann::json results = nlohmann::json::array();
     const FeatureSet saved_set =
         parser.isSet("without-time") ? FeatureSet::kWithoutTime : FeatureSet::kWithTime;
-    // The models trained with the saved feature set, and their held-out metrics, per kind.
-    std::vector<std::pair<std::shared_ptr<anchoring::LearnedMatcher>, anchoring::MatchMetrics>>
-        to_save;
+    std::vector<learning::TrainingResult> to_save;
+    // One kind at a time, so each row is printed as soon as it is measured.
     for (MatcherKind kind : kinds) {
+      plan.kinds = {kind};
       nlohmann::json row = {{"kind", anchoring::matcherKindName(kind)}};
       std::printf("%-13s |", anchoring::matcherKindName(kind));
-      for (FeatureSet set : {FeatureSet::kWithTime, FeatureSet::kWithoutTime}) {
-        const auto start = std::chrono::steady_clock::now();
-        const auto matcher = learning::trainMatcher(kind, set, split.train, params.training);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const anchoring::MatchMetrics m = learning::evaluateMatcher(*matcher, split.test);
+      for (learning::TrainingResult& result : learning::runTraining(pairs, plan, nullptr)) {
+        const anchoring::MatchMetrics& m = result.metrics;
         std::printf(" %10.4f %12.4f |", m.accuracy, m.f1);
-        std::fflush(stdout);
-        row[anchoring::featureSetName(set)] = {
+        row[anchoring::featureSetName(result.feature_set)] = {
             {"accuracy", m.accuracy},    {"precision", m.precision},
             {"recall", m.recall},        {"f1", m.f1},
-            {"test_samples", m.samples}, {"training_seconds", seconds}};
-        if (set == saved_set) {
-          to_save.emplace_back(matcher, m);
+            {"test_samples", m.samples}, {"training_seconds", result.training_seconds}};
+        if (result.feature_set == saved_set) {
+          to_save.push_back(std::move(result));
         }
       }
       std::printf("\n");
+      std::fflush(stdout);
       results.push_back(row);
     }
     if (parser.isSet("json")) {
-      const nlohmann::json document = {{"labels", sources},           {"pairs", pairs.size()},
-                                       {"positives", positives},      {"split_seed", seed},
-                                       {"train", split.train.size()}, {"test", split.test.size()},
-                                       {"results", results}};
+      document["results"] = results;
       writeFileAtomically(parser.value("json").toStdString(), document.dump(2) + "\n");
     }
     if (parser.isSet("out")) {
       const std::filesystem::path out = parser.value("out").toStdString();
       std::printf("\n");
-      for (const auto& [matcher, metrics] : to_save) {
-        anchoring::MatcherMetadata metadata;
-        metadata.training_data_hash = learning::hashLabelledPairs(split.train);
-        metadata.training_samples = split.train.size();
-        metadata.training_source = sources + " (70 % of " + std::to_string(pairs.size()) +
-                                   " pairs, split seed " + std::to_string(seed) + ")";
-        metadata.metrics = metrics;
-        metadata.created = utcNow();
-        metadata.anchorlab_version = versionString();
+      for (const learning::TrainingResult& result : to_save) {
         // One kind: MODEL itself. Several: MODEL-<kind> with MODEL's extension, side by side.
         std::filesystem::path path = out;
         if (to_save.size() > 1) {
           path = out.parent_path() /
-                 (out.stem().string() + "-" + anchoring::matcherKindName(matcher->kind()) +
+                 (out.stem().string() + "-" + anchoring::matcherKindName(result.kind) +
                   out.extension().string());
         }
-        anchoring::saveMatcher(*matcher, metadata, path.string());
-        std::printf("saved %s: %s\n", path.c_str(), matcher->description().c_str());
+        anchoring::saveMatcher(*result.matcher, learning::metadataOf(result, sources),
+                               path.string());
+        std::printf("saved %s: %s\n", path.c_str(), result.matcher->description().c_str());
       }
     }
     return 0;

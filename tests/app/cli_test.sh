@@ -114,6 +114,14 @@ check "train prints every kind" contains "$work/train.out" "normal_bayes"
 check "train writes JSON with 4 kinds" "$python" -c "
 import json,sys; r=json.load(open('$work/train.json'))['results']
 sys.exit(0 if len(r)==4 and all(0<=x['with_time']['f1']<=1 for x in r) else 1)"
+"$anchorlab" train --labels "$work/labels.sqlite" --kind knn --folds 4 --json "$work/folds.json" >"$work/folds.out" 2>&1
+check "train --folds exits 0" [ $? -eq 0 ]
+check "train --folds prints the evaluation" contains "$work/folds.out" "4-fold cross-validation"
+check "train --folds tests every pair once" "$python" -c "
+import json,sys; d=json.load(open('$work/folds.json')); r=d['results'][0]
+sys.exit(0 if d['folds']==4 and r['without_time']['test_samples']==d['pairs'] else 1)"
+"$anchorlab" train --labels "$work/labels.sqlite" --kind knn --folds 1 >/dev/null 2>"$work/err"
+check "train --folds 1: message" contains "$work/err" "--folds"
 "$anchorlab" train --labels "$work/labels.sqlite" --kind knn --without-time --out "$work/knn.yml" >"$work/knn.out" 2>&1
 check "train --out saves a model" [ -s "$work/knn.yml" ]
 check "saved sidecar matches its schema" validate matcher-metadata.schema.json "$work/knn.yml.meta.json"
