@@ -25,14 +25,16 @@ class TrainingResultsModel;
 /// Retrains the matcher from label stores (issue 7): choose stores, kinds and feature sets and
 /// the evaluation (the paper's 70/30 split with a seed, or seeded k-fold cross-validation), then
 /// Train. Training runs on a worker thread (TrainingJob) with a progress bar and Cancel, which
-/// takes effect between two models; the GUI thread never waits for it. The results show as a
-/// table (kind × feature set: accuracy, precision, recall, F1 of the match class, test samples),
-/// a grouped bar chart and the confusion matrix of the selected row, whose model can be used
+/// takes effect between two models; the GUI thread never waits for it while the dialog lives. The
+/// results show as a table (kind × feature set: accuracy, precision, recall, F1 of the match class,
+/// test samples), a grouped bar chart and the confusion matrix of the selected row, whose model can
+/// be used
 /// ("Use this model" emits modelChosen) or saved with its sidecar. Closing the dialog cancels a
 /// run. Every widget a test drives has an object name (train_button, cancel_button,
 /// results_table, use_model_button, save_model_button, progress_bar, chart_view,
-/// confusion_table, status_label, store_list, kind_<name>, with_time_check, without_time_check,
-/// holdout_radio, kfold_radio, seed_spin, folds_spin).
+/// confusion_table, confusion_note, status_label, store_list, add_store_button,
+/// remove_store_button, store_error_label, kind_<matcherKindName>, with_time_check,
+/// without_time_check, holdout_radio, kfold_radio, seed_spin, folds_spin).
 class TrainingDialog : public QDialog {
   Q_OBJECT
 

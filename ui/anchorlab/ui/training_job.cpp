@@ -68,9 +68,13 @@ void TrainingJob::run(std::vector<std::string> store_paths, learning::TrainingPl
   try {
     std::vector<learning::LabelledPair> pairs;
     for (const std::string& path : store_paths) {
-      // LabelStore::open creates a missing store; a training run must never write one.
+      // LabelStore::open creates a missing store and sets up an empty file as a new one; a
+      // training run must never write a store.
       if (!std::filesystem::is_regular_file(path)) {
         throw InputError(path + ": no such label store");
+      }
+      if (std::filesystem::file_size(path) == 0) {
+        throw InputError(path + ": empty file, not a label store");
       }
       const std::vector<learning::LabelledPair> more = learning::LabelStore::open(path).pairs();
       pairs.insert(pairs.end(), more.begin(), more.end());
