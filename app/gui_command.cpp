@@ -196,6 +196,7 @@ int guiCommand(int argc, char** argv) {
       seed = parser.value("seed").toULongLong();  // checked by loadCommonInputs
     }
     ui::MainWindow window(&controller);
+    window.setTrainingParams(inputs.params.training);
     window.setSourceFactory(sourceFactory(inputs.params, perceptionChoice(parser), seed),
                             shippedScenarioNames());
     if (!parser.isSet("screenshot")) {

@@ -6,7 +6,9 @@
 
 #include <QAction>
 #include <QFile>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,8 +22,11 @@
 #include <anchorlab/ui/camera_view.hpp>
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/training_dialog.hpp>
 
+#include "label_store_support.hpp"
 #include "replay_test_support.hpp"
+#include "support/synthetic_pairs.hpp"
 
 namespace anchorlab::ui {
 namespace {
@@ -229,6 +234,56 @@ TEST(Annotation, TheUncertainQueueStopsAtADecisionNearTheBoundary) {
   EXPECT_TRUE(f.window.isFrozen());
   EXPECT_EQ(f.panel().segment(), stopped.at(0).at(1).toString());
   EXPECT_EQ(f.window.latestSnapshot()->frame, stopped.at(0).at(0).toULongLong());
+}
+
+// The rest of the loop: train on a generated store in the dialog the window opens, and the
+// model chosen there decides the next frame.
+TEST(Annotation, AModelTrainedInTheDialogDecidesTheNextFrame) {
+  AnnotatedWindow f;
+  f.playAndFreeze(0.5);
+  const QString generated = f.dir.filePath(QStringLiteral("generated.sqlite"));
+  anchorlab::test::writeStore(generated, anchorlab::test::syntheticPairs(400, 31));
+
+  TrainingDialog* dialog = f.window.showTrainingDialog();
+  ASSERT_NE(dialog, nullptr);
+  ASSERT_TRUE(dialog->addStore(generated));
+  QTest::mouseClick(dialog->findChild<QPushButton*>("train_button"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !dialog->isTraining() && dialog->resultCount() > 0; },
+                              kTimeoutMs * 3));
+  int knn_row = -1;
+  for (int row = 0; row < dialog->resultCount(); ++row) {
+    const learning::TrainingResult result = dialog->result(row);
+    EXPECT_GE(result.metrics.accuracy, 0.0);
+    if (result.kind == anchoring::MatcherKind::kKnn &&
+        result.feature_set == anchoring::FeatureSet::kWithTime) {
+      knn_row = row;
+    }
+  }
+  ASSERT_GE(knn_row, 0);
+  auto* results = dialog->findChild<QTableView*>("results_table");
+  results->selectRow(knn_row);
+  const std::shared_ptr<const anchoring::LearnedMatcher> chosen = dialog->result(knn_row).matcher;
+  QSignalSpy swapped(&f.controller, &ReplayController::matcherChanged);
+  QTest::mouseClick(dialog->findChild<QPushButton*>("use_model_button"), Qt::LeftButton);
+  ASSERT_TRUE(swapped.wait(kTimeoutMs));
+  EXPECT_EQ(swapped.at(0).at(0).toString().toStdString(), chosen->description());
+  EXPECT_TRUE(f.window.matcherLabelText().contains(QStringLiteral("k-NN")));
+
+  // The next frame is decided by the new model: its description, and its scores on the pairs.
+  const std::size_t before = f.window.latestSnapshot()->frame;
+  f.action("step_action")->trigger();
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return f.window.latestSnapshot()->frame == before + 1; }, kTimeoutMs));
+  const SnapshotPtr next = f.window.latestSnapshot();
+  EXPECT_EQ(next->matcher, chosen->description());
+  std::size_t scored = 0;
+  for (const anchoring::AnchoringEvent& event : next->events) {
+    if (event.pair) {
+      EXPECT_EQ(event.pair->score, chosen->score(event.pair->similarities));
+      ++scored;
+    }
+  }
+  EXPECT_GT(scored, 0u);
 }
 
 }  // namespace

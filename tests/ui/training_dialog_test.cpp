@@ -25,6 +25,7 @@
 #include <anchorlab/ui/confusion_matrix_view.hpp>
 #include <anchorlab/ui/training_dialog.hpp>
 
+#include "label_store_support.hpp"
 #include "support/synthetic_pairs.hpp"
 
 namespace anchorlab::ui {
@@ -32,37 +33,6 @@ namespace {
 
 using anchoring::FeatureSet;
 using anchoring::MatcherKind;
-
-// Writes `pairs` to a new store in order, as decisions of consecutive pairs with at most one
-// match each (how an annotator's decisions look), so the store's pairs() are `pairs` again.
-void writeStore(const QString& path, const std::vector<learning::LabelledPair>& pairs) {
-  learning::LabelStore store = learning::LabelStore::open(path.toStdString());
-  learning::Decision decision;
-  const auto flush = [&] {
-    if (!decision.candidates.empty()) {
-      store.addDecision(decision);
-      decision.candidates.clear();
-    }
-  };
-  bool has_match = false;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    if (pairs[i].label == 1 && has_match) {
-      flush();
-      has_match = false;
-    }
-    if (decision.candidates.empty()) {
-      decision.annotator = "test";
-      decision.session = "training dialog test";
-      decision.frame_time_s = 0.1 * static_cast<double>(i);
-      decision.percept_id = "percept-" + std::to_string(i);
-      decision.k_s = 2.0;
-    }
-    decision.candidates.push_back(
-        {"anchor-" + std::to_string(i % 7), pairs[i].similarities, pairs[i].label});
-    has_match = has_match || pairs[i].label == 1;
-  }
-  flush();
-}
 
 std::string readBytes(const QString& path) {
   std::ifstream in(path.toStdString(), std::ios::binary);
@@ -107,7 +77,7 @@ class TrainingDialogTest : public ::testing::Test {
 
 TEST_F(TrainingDialogTest, ShowsTheMetricsRunTrainingGivesAsTableChartAndConfusion) {
   const auto pairs = test::syntheticPairs(400, 21);
-  writeStore(path("labels.sqlite"), pairs);
+  test::writeStore(path("labels.sqlite"), pairs);
   ASSERT_TRUE(dialog_.addStore(path("labels.sqlite")));
   const learning::TrainingPlan plan = dialog_.plan();
   ASSERT_EQ(plan.kinds.size(), 4u);
@@ -171,7 +141,7 @@ TEST_F(TrainingDialogTest, ShowsTheMetricsRunTrainingGivesAsTableChartAndConfusi
 
 TEST_F(TrainingDialogTest, UseThisModelHandsOverTheSelectedModel) {
   const auto pairs = test::syntheticPairs(300, 22);
-  writeStore(path("labels.sqlite"), pairs);
+  test::writeStore(path("labels.sqlite"), pairs);
   ASSERT_TRUE(dialog_.addStore(path("labels.sqlite")));
   trainAndWait();
   ASSERT_EQ(dialog_.resultCount(), 8);
@@ -203,7 +173,7 @@ TEST_F(TrainingDialogTest, UseThisModelHandsOverTheSelectedModel) {
 
 TEST_F(TrainingDialogTest, SaveWritesTheModelWithItsSidecar) {
   const auto pairs = test::syntheticPairs(300, 23);
-  writeStore(path("labels.sqlite"), pairs);
+  test::writeStore(path("labels.sqlite"), pairs);
   ASSERT_TRUE(dialog_.addStore(path("labels.sqlite")));
   child<QRadioButton>(dialog_, "kfold_radio")->setChecked(true);
   child<QSpinBox>(dialog_, "folds_spin")->setValue(3);
@@ -233,7 +203,7 @@ TEST_F(TrainingDialogTest, SaveWritesTheModelWithItsSidecar) {
 }
 
 TEST_F(TrainingDialogTest, CancelStopsALongKFoldRunWithoutResults) {
-  writeStore(path("labels.sqlite"), test::syntheticPairs(1500, 24, 0.3, 0.1));
+  test::writeStore(path("labels.sqlite"), test::syntheticPairs(1500, 24, 0.3, 0.1));
   ASSERT_TRUE(dialog_.addStore(path("labels.sqlite")));
   for (const char* kind : {"kind_svm", "kind_knn", "kind_normal_bayes"}) {
     child<QCheckBox>(dialog_, kind)->setChecked(false);
@@ -279,7 +249,7 @@ TEST_F(TrainingDialogTest, ASingleClassIsAMessageNotACrash) {
   for (auto& pair : pairs) {
     pair.label = 0;
   }
-  writeStore(path("labels.sqlite"), pairs);
+  test::writeStore(path("labels.sqlite"), pairs);
   ASSERT_TRUE(dialog_.addStore(path("labels.sqlite")));
   trainAndWait();
   EXPECT_TRUE(dialog_.statusText().startsWith(QStringLiteral("Training failed: ")))

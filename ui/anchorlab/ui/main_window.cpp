@@ -347,6 +347,9 @@ void MainWindow::connectController() {
   connect(controller_, &ReplayController::finished, this, &MainWindow::onFinished);
   connect(controller_, &ReplayController::failed, this, &MainWindow::onFailed);
   connect(controller_, &ReplayController::queryAnswered, query_panel_, &QueryPanel::showAnswers);
+  connect(controller_, &ReplayController::matcherChanged, this, [this](const QString& description) {
+    matcher_label_->setFullText(tr("Matcher: %1").arg(description));
+  });
   onPlayingChanged(controller_->isPlaying());
 }
 

@@ -2,11 +2,13 @@
 
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPointer>
 #include <QSet>
 #include <QString>
 #include <QStringList>
 #include <QTimer>
 
+#include <anchorlab/learning/matcher_trainer.hpp>
 #include <anchorlab/ui/anchor_thumbnails.hpp>
 #include <anchorlab/ui/pipeline_status.hpp>
 #include <anchorlab/ui/snapshot_history.hpp>
@@ -33,6 +35,7 @@ class QueryPanel;
 class ReplayController;
 class SceneView;
 class TimelineWidget;
+class TrainingDialog;
 
 /// The monitoring window (DESIGN.md §2): the camera view in the middle; the top-down map, the
 /// 3-D view, the anchor table, the event log and the reasoner's query box in docks; the
@@ -97,6 +100,14 @@ class MainWindow : public QMainWindow {
   void chooseCandidate(int index);
   void chooseNewObject();
   AnnotationPanel* annotationPanel() const { return annotation_panel_; }
+
+  /// The parameters Tools ▸ Train matcher uses for the four kinds (the configuration's
+  /// training.* keys).
+  void setTrainingParams(const learning::TrainingParams& params) { training_params_ = params; }
+  /// Opens the training dialog (Tools ▸ Train matcher…, Ctrl+T), pre-filled with the label
+  /// store being annotated; its "Use this model" swaps the running matcher at the next frame.
+  /// The window owns the dialog; one at a time.
+  TrainingDialog* showTrainingDialog();
 
   AnchorTableModel* anchorTableModel() const { return anchor_model_; }
   EventLogModel* eventLogModel() const { return event_model_; }
@@ -218,6 +229,9 @@ class MainWindow : public QMainWindow {
   /// The percept an annotation was sent for (its event goes to the log when it comes back).
   QString annotating_percept_;
   QString annotator_;
+  QString label_store_path_;
+  learning::TrainingParams training_params_;
+  QPointer<TrainingDialog> training_dialog_;
   /// Segments already annotated in the frame `annotated_frame_`, which the queue skips.
   QSet<QString> annotated_segments_;
   std::size_t annotated_frame_ = 0;

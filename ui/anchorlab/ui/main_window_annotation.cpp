@@ -21,6 +21,7 @@
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
 #include <anchorlab/ui/timeline_widget.hpp>
+#include <anchorlab/ui/training_dialog.hpp>
 
 namespace anchorlab::ui {
 
@@ -80,6 +81,10 @@ void MainWindow::createAnnotation() {
   add("redo_decision_action", tr("Redo decision"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
       tr("Store the last undone decision again and re-apply it (Ctrl+Shift+Z)"),
       [this] { controller_->redoAnnotation(); });
+  menu->addSeparator();
+  add("train_action", tr("&Train matcher…"), QKeySequence(Qt::CTRL | Qt::Key_T),
+      tr("Retrain the matcher from label stores and swap it in (Ctrl+T)"),
+      [this] { showTrainingDialog(); });
   QMenu* choose = menu->addMenu(tr("Choose candidate"));
   for (int i = 1; i <= 9; ++i) {
     auto* action = new QAction(tr("Candidate %1").arg(i), this);
@@ -132,6 +137,7 @@ void MainWindow::createAnnotation() {
   connect(controller_, &ReplayController::annotationCountsChanged, annotation_panel_,
           &AnnotationPanel::setCounts);
   connect(controller_, &ReplayController::labelStoreOpened, this, [this](const QString& path) {
+    label_store_path_ = path;
     annotation_panel_->setStore(path, annotator_);
     annotation_panel_->showMessage(tr("Label store open: freeze (F) and click a segment"));
   });
@@ -139,6 +145,25 @@ void MainWindow::createAnnotation() {
     annotating_percept_.clear();
     annotation_panel_->showMessage(message, true);
   });
+}
+
+TrainingDialog* MainWindow::showTrainingDialog() {
+  if (!training_dialog_) {
+    training_dialog_ = new TrainingDialog(this);
+    training_dialog_->setObjectName(QStringLiteral("training_dialog"));
+    training_dialog_->setTrainingParams(training_params_);
+    if (!label_store_path_.isEmpty()) {
+      training_dialog_->addStore(label_store_path_);
+    }
+    connect(training_dialog_, &TrainingDialog::modelChosen, this,
+            [this](std::shared_ptr<const anchoring::Matcher> matcher, const QString& description) {
+              controller_->setMatcher(std::move(matcher));
+              statusBar()->showMessage(tr("Next frame decides with: %1").arg(description), 8000);
+            });
+  }
+  training_dialog_->show();
+  training_dialog_->raise();
+  return training_dialog_;
 }
 
 void MainWindow::openLabelStore(const QString& path, const QString& annotator) {
