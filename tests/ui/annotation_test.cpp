@@ -262,6 +262,9 @@ TEST(Annotation, AModelTrainedInTheDialogDecidesTheNextFrame) {
   ASSERT_GE(knn_row, 0);
   auto* results = dialog->findChild<QTableView*>("results_table");
   results->selectRow(knn_row);
+  if (const QString grab = qEnvironmentVariable("ANCHORLAB_UI_GRAB_TRAINING"); !grab.isEmpty()) {
+    dialog->grab().save(grab);  // for the README's screenshot
+  }
   const std::shared_ptr<const anchoring::LearnedMatcher> chosen = dialog->result(knn_row).matcher;
   QSignalSpy swapped(&f.controller, &ReplayController::matcherChanged);
   QTest::mouseClick(dialog->findChild<QPushButton*>("use_model_button"), Qt::LeftButton);
