@@ -282,28 +282,22 @@ void ReplayWorker::annotate(std::size_t frame, const QString& percept_id,
 }
 
 void ReplayWorker::undoAnnotation() {
-  if (!annotation_) {
-    return;
-  }
-  try {
-    const pipeline::AnnotationSession::Change change = annotation_->undo(*system_);
-    if (change.snapshot) {
-      emit frameAnnotated(generation_, change.snapshot);
-    }
-  } catch (const std::exception& e) {
-    emit annotationFailed(QString::fromUtf8(e.what()));
-  }
-  reportCounts();
+  changeAnnotation(&pipeline::AnnotationSession::undo);
 }
 
 void ReplayWorker::redoAnnotation() {
+  changeAnnotation(&pipeline::AnnotationSession::redo);
+}
+
+void ReplayWorker::changeAnnotation(pipeline::AnnotationSession::Change (
+    pipeline::AnnotationSession::*change)(anchoring::AnchoringSystem&)) {
   if (!annotation_) {
     return;
   }
   try {
-    const pipeline::AnnotationSession::Change change = annotation_->redo(*system_);
-    if (change.snapshot) {
-      emit frameAnnotated(generation_, change.snapshot);
+    const pipeline::AnnotationSession::Change done = ((*annotation_).*change)(*system_);
+    if (done.snapshot) {
+      emit frameAnnotated(generation_, done.snapshot);
     }
   } catch (const std::exception& e) {
     emit annotationFailed(QString::fromUtf8(e.what()));

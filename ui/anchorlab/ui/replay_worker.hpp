@@ -85,6 +85,9 @@ class ReplayWorker : public QObject {
   bool processOne();
   void answerQuery();
   void reportCounts();
+  /// Undo or redo (`change`), reporting the re-decided frame and the counts.
+  void changeAnnotation(pipeline::AnnotationSession::Change (pipeline::AnnotationSession::*change)(
+      anchoring::AnchoringSystem&));
   /// False (with annotationFailed) when there is no store or `frame` is not the newest.
   bool canAnnotate(std::size_t frame);
   /// The percept of the newest frame whose best pair scored within the margin of the decision
