@@ -24,6 +24,7 @@ include(Warnings)
 
 add_subdirectory(core)
 add_subdirectory(ui)
+add_subdirectory(ros)
 add_subdirectory(app)
 
 if(ANCHORLAB_BUILD_TESTS)

@@ -1,0 +1,73 @@
+#include <cstdio>
+#include <filesystem>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <rosbag/bag.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/kinect2_messages.hpp>
+
+namespace anchorlab::ros {
+namespace {
+
+tf2_msgs::TFMessage cameraPose(const sensing::RgbdFrame& frame, const ::ros::Time& stamp,
+                               const std::string& frame_id) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = frame.target_frame;
+  t.child_frame_id = frame_id;
+  const Eigen::Vector3d p = frame.camera_to_target.translation();
+  const Eigen::Quaterniond q(frame.camera_to_target.rotation());
+  t.transform.translation.x = p.x();
+  t.transform.translation.y = p.y();
+  t.transform.translation.z = p.z();
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  tf2_msgs::TFMessage message;
+  message.transforms.push_back(t);
+  return message;
+}
+
+}  // namespace
+
+std::size_t exportBag(sensing::FrameSource& frames, const std::string& path,
+                      const BagExportParams& params) {
+  params.topics.check();
+  const std::string temporary = path + ".part";
+  std::size_t written = 0;
+  try {
+    rosbag::Bag bag;
+    bag.open(temporary, rosbag::bagmode::Write);
+    frames.rewind();
+    sensing::RgbdFrame frame;
+    while (frames.next(frame)) {
+      const ::ros::Time stamp(params.start_s + frame.time_s);
+      if (written == 0 && frame.target_frame != "camera") {
+        bag.write(Kinect2Topics::kTfStatic, stamp, cameraPose(frame, stamp, params.frame_id));
+      }
+      const Kinect2Messages messages = toMessages(frame, stamp, params.frame_id);
+      bag.write(params.topics.cameraInfo(), stamp, messages.info);
+      bag.write(params.topics.color(), stamp, messages.color);
+      bag.write(params.topics.depth(), stamp, messages.depth);
+      bag.write(params.topics.points(), stamp, messages.points);
+      ++written;
+    }
+    bag.close();
+  } catch (const rosbag::BagException& e) {
+    std::filesystem::remove(temporary);
+    throw InputError(path + ": cannot write the bag (" + e.what() + ")");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    throw InputError(path + ": cannot write the bag (" + error.message() + ")");
+  }
+  return written;
+}
+
+}  // namespace anchorlab::ros

@@ -1,0 +1,174 @@
+#include <cstdio>
+#include <optional>
+#include <set>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/kinect2_messages.hpp>
+#include <anchorlab/ros/rosbag_source.hpp>
+
+namespace anchorlab::ros {
+namespace {
+
+/// The messages of one stamp as they arrive.
+struct Partial {
+  sensor_msgs::PointCloud2::ConstPtr points;
+  sensor_msgs::Image::ConstPtr color;
+  sensor_msgs::Image::ConstPtr depth;
+  sensor_msgs::CameraInfo::ConstPtr info;
+  bool complete() const { return points && color && depth && info; }
+};
+
+std::string stampText(const ::ros::Time& stamp) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%u.%09u", stamp.sec, stamp.nsec);
+  return text;
+}
+
+}  // namespace
+
+struct RosbagSource::Playback {
+  rosbag::Bag bag;
+  std::unique_ptr<rosbag::View> view;
+  rosbag::View::iterator next;
+  std::map<::ros::Time, Partial> pending;
+  std::optional<::ros::Time> first_stamp;
+  /// The camera pose from /tf_static: parent frame and transform, by child frame.
+  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> poses;
+};
+
+RosbagSource::RosbagSource(std::string path, Kinect2Topics topics)
+    : path_(std::move(path)), topics_(std::move(topics)) {
+  topics_.check();
+  rewind();
+  rosbag::View clouds(playback_->bag, rosbag::TopicQuery(topics_.points()));
+  cloud_count_ = clouds.size();
+  const std::vector<std::string> wanted = {topics_.points(), topics_.color(), topics_.depth(),
+                                           topics_.cameraInfo()};
+  std::set<std::string> present;
+  rosbag::View all(playback_->bag);
+  for (const rosbag::ConnectionInfo* connection : all.getConnections()) {
+    present.insert(connection->topic);
+  }
+  std::string missing;
+  for (const std::string& topic : wanted) {
+    if (present.count(topic) == 0) {
+      missing += (missing.empty() ? "" : ", ") + topic;
+    }
+  }
+  if (!missing.empty()) {
+    std::string held;
+    for (const std::string& topic : present) {
+      held += (held.empty() ? "" : ", ") + topic;
+    }
+    throw InputError(path_ + ": no " + missing + " in the bag (it holds " +
+                     (held.empty() ? std::string("no topics") : held) +
+                     "); record kinect2_bridge's topics for resolution " + topics_.resolution);
+  }
+}
+
+RosbagSource::~RosbagSource() = default;
+
+void RosbagSource::rewind() {
+  playback_ = std::make_unique<Playback>();
+  try {
+    playback_->bag.open(path_, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw InputError(path_ + ": not a readable rosbag (" + e.what() + ")");
+  }
+  // The camera's pose first: it holds for every frame.
+  rosbag::View tf(playback_->bag, rosbag::TopicQuery(Kinect2Topics::kTfStatic));
+  for (const rosbag::MessageInstance& m : tf) {
+    if (const auto message = m.instantiate<tf2_msgs::TFMessage>()) {
+      for (const geometry_msgs::TransformStamped& t : message->transforms) {
+        const auto& q = t.transform.rotation;
+        const auto& p = t.transform.translation;
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+        playback_->poses[t.child_frame_id] = {t.header.frame_id, pose};
+      }
+    }
+  }
+  playback_->view = std::make_unique<rosbag::View>(
+      playback_->bag, rosbag::TopicQuery({topics_.points(), topics_.color(), topics_.depth(),
+                                          topics_.cameraInfo()}));
+  playback_->next = playback_->view->begin();
+}
+
+bool RosbagSource::next(sensing::RgbdFrame& frame) {
+  warnings_.clear();
+  Playback& p = *playback_;
+  while (p.next != p.view->end()) {
+    const rosbag::MessageInstance& m = *p.next;
+    std::optional<::ros::Time> stamp;
+    Partial* partial = nullptr;
+    const auto slot = [&](const ::ros::Time& s) -> Partial& {
+      stamp = s;
+      return p.pending[s];
+    };
+    try {
+      if (m.getTopic() == topics_.points()) {
+        auto message = m.instantiate<sensor_msgs::PointCloud2>();
+        if (message) {
+          partial = &slot(message->header.stamp);
+          partial->points = message;
+        }
+      } else if (m.getTopic() == topics_.cameraInfo()) {
+        auto message = m.instantiate<sensor_msgs::CameraInfo>();
+        if (message) {
+          partial = &slot(message->header.stamp);
+          partial->info = message;
+        }
+      } else {
+        auto message = m.instantiate<sensor_msgs::Image>();
+        if (message) {
+          partial = &slot(message->header.stamp);
+          (m.getTopic() == topics_.color() ? partial->color : partial->depth) = message;
+        }
+      }
+    } catch (const std::exception& e) {
+      warnings_.push_back(path_ + ": " + m.getTopic() + ": unreadable message skipped (" +
+                          e.what() + ")");
+    }
+    ++p.next;
+    if (partial == nullptr || !partial->complete()) {
+      continue;
+    }
+    // Older stamps still waiting will not be completed: kinect2_bridge publishes in order.
+    for (auto it = p.pending.begin(); it != p.pending.end() && it->first < *stamp;) {
+      warnings_.push_back(path_ + ": stamp " + stampText(it->first) +
+                          " lacks some of its four messages, skipped");
+      it = p.pending.erase(it);
+    }
+    const Partial done = *partial;
+    p.pending.erase(*stamp);
+    if (!p.first_stamp) {
+      p.first_stamp = *stamp;
+    }
+    try {
+      frame =
+          fromMessages(*done.points, *done.color, *done.depth, *done.info,
+                       (*stamp - *p.first_stamp).toSec(), path_ + ": stamp " + stampText(*stamp));
+    } catch (const InputError& e) {
+      warnings_.push_back(std::string(e.what()) + "; frame skipped");
+      continue;
+    }
+    const auto pose = p.poses.find(done.points->header.frame_id);
+    if (pose != p.poses.end()) {
+      frame.target_frame = pose->second.first;
+      frame.camera_to_target = pose->second.second;
+    }
+    return true;
+  }
+  return false;
+}
+
+}  // namespace anchorlab::ros
