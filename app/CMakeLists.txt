@@ -15,6 +15,13 @@ add_executable(anchorlab
   train_classifier_command.cpp
   gui_command.cpp
 )
+# The ROS inputs (--bag, export) where anchorlab_ros was built; a stand-in that says so otherwise.
+if(TARGET anchorlab_ros)
+  target_sources(anchorlab PRIVATE ros_inputs.cpp)
+  target_link_libraries(anchorlab PRIVATE anchorlab_ros)
+else()
+  target_sources(anchorlab PRIVATE ros_inputs_missing.cpp)
+endif()
 target_link_libraries(anchorlab PRIVATE anchorlab_core anchorlab_cloud anchorlab_reasoning anchorlab_ui Qt5::Widgets
                       anchorlab_warnings)
 install(TARGETS anchorlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "perception_inputs.hpp"
+#include "ros_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -77,6 +78,7 @@ void addCommonOptions(QCommandLineParser& parser) {
                     "Recorded RGB-D sequence to play instead of a scenario: a directory written "
                     "by anchorlab record, or of organized XYZRGB(A) .pcd files.",
                     "DIR"});
+  addBagOptions(parser);
   parser.addOption({"perception",
                     "How scenario frames become percepts: 'pcl' (PCL's organized segmentation, "
                     "attributes and classifier; the default) or 'oracle' (the simulator's true "
@@ -123,12 +125,13 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     classification::checkClassifierModel(inputs.params.classifier.model, "--classifier");
   }
   const int inputs_given = (parser.isSet("percepts") ? 1 : 0) + (parser.isSet("scenario") ? 1 : 0) +
-                           (parser.isSet("sequence") ? 1 : 0);
+                           (parser.isSet("sequence") ? 1 : 0) + (parser.isSet("bag") ? 1 : 0);
   if (inputs_given > 1) {
-    throw InputError("give one of --percepts, --scenario and --sequence");
+    throw InputError("give one of --percepts, --scenario, --sequence and --bag");
   }
   const std::string perception = perceptionChoice(parser);
-  if (parser.isSet("perception") && (parser.isSet("percepts") || parser.isSet("sequence")) &&
+  if (parser.isSet("perception") &&
+      (parser.isSet("percepts") || parser.isSet("sequence") || parser.isSet("bag")) &&
       perception == "oracle") {
     throw InputError("--perception oracle needs a scenario: only the simulator knows the truth");
   }
@@ -149,6 +152,11 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     inputs.source = std::make_unique<pipeline::SequenceSource>(
         path == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
                                                : pipeline::readPerceptSequenceFile(path));
+  } else if (parser.isSet("bag")) {
+    if (seed) {
+      throw InputError("--seed applies to scenarios only");
+    }
+    inputs.source = perceivingSource(bagFrames(parser), makePerception(inputs.params));
   } else if (parser.isSet("sequence")) {
     if (seed) {
       throw InputError("--seed applies to scenarios only");

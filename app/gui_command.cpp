@@ -23,6 +23,7 @@
 #include "app_options.hpp"
 #include "perception_inputs.hpp"
 #include "reasoning_inputs.hpp"
+#include "ros_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -43,6 +44,8 @@ void configureParser(QCommandLineParser& parser) {
       "  train-classifier  train and evaluate the feature classifier on labelled segments "
       "(anchorlab train-classifier --help)\n"
       "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "
+      "--help)\n"
+      "  export  write a scenario as a rosbag in kinect2_bridge layout (anchorlab export "
       "--help)\n"
       "  eval-perception  score the segmentation against the simulator's truth (anchorlab "
       "eval-perception --help)\n"
@@ -77,17 +80,20 @@ void configureParser(QCommandLineParser& parser) {
 }
 
 /// The sources File ▸ Open makes, with the configuration, perception and seed of the command
-/// line.
+/// line, and its kinect2_bridge topics for bags (`parser` must outlive the factory).
 ui::SourceFactory sourceFactory(const config::StageParams& params, const std::string& perception,
-                                std::optional<std::uint64_t> seed) {
-  return [params, perception,
-          seed](const ui::SourceRequest& request) -> std::unique_ptr<pipeline::PerceptSource> {
+                                std::optional<std::uint64_t> seed,
+                                const QCommandLineParser* parser) {
+  return [params, perception, seed,
+          parser](const ui::SourceRequest& request) -> std::unique_ptr<pipeline::PerceptSource> {
     const std::string value = request.value.toStdString();
     switch (request.kind) {
       case ui::SourceRequest::Kind::kScenario:
       case ui::SourceRequest::Kind::kScenarioFile:
         return scenarioSource(sim::resolveScenario(value), seed, params,
                               perception == "oracle" ? nullptr : makePerception(params));
+      case ui::SourceRequest::Kind::kBag:
+        return perceivingSource(bagFramesAt(value, *parser), makePerception(params));
       case ui::SourceRequest::Kind::kSequence:
         return perceivingSource(std::make_unique<cloud::PcdSequenceSource>(value),
                                 makePerception(params));
@@ -197,7 +203,7 @@ int guiCommand(int argc, char** argv) {
     }
     ui::MainWindow window(&controller);
     window.setTrainingParams(inputs.params.training);
-    window.setSourceFactory(sourceFactory(inputs.params, perceptionChoice(parser), seed),
+    window.setSourceFactory(sourceFactory(inputs.params, perceptionChoice(parser), seed, &parser),
                             shippedScenarioNames());
     if (!parser.isSet("screenshot")) {
       // Screenshots show the default layout, whatever the user arranged last time.

@@ -11,6 +11,7 @@
 #include "label_command.hpp"
 #include "labels_command.hpp"
 #include "record_command.hpp"
+#include "ros_inputs.hpp"
 #include "run_command.hpp"
 #include "train_classifier_command.hpp"
 #include "train_command.hpp"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
       {"record", anchorlab::app::recordCommand},
+      {"export", anchorlab::app::exportCommand},
       {"eval-perception", anchorlab::app::evalPerceptionCommand},
       {"eval-reasoning", anchorlab::app::evalReasoningCommand}};
   for (const auto& [name, command] : kVerbs) {

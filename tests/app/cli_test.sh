@@ -160,6 +160,36 @@ check "labels: a malformed CSV names the file" contains "$work/err" "$work/short
 "$anchorlab" labels "$work/copy.sqlite" >"$work/labels_after.out" 2>&1
 check "labels: a malformed CSV adds nothing" contains "$work/labels_after.out" "$((2 * decisions)) decisions"
 
+# export and --bag: a scenario written as kinect2_bridge would publish it plays back exactly as
+# the direct run does; bags that are not bags, or lack the topics, are one line.
+"$anchorlab" export --scenario simple-occlusion --frames 45 --bag "$work/so.bag" >"$work/export.out" 2>&1
+check "export exits 0" [ $? -eq 0 ]
+check "export says what it wrote" contains "$work/export.out" "wrote 45 frames of builtin:simple-occlusion"
+"$anchorlab" run --bag "$work/so.bag" --no-reasoning --report "$work/bag.json" >"$work/bag.out" 2>&1
+check "run --bag exits 0" [ $? -eq 0 ]
+check "bag report matches its schema" validate run-report.schema.json "$work/bag.json"
+"$anchorlab" run --scenario simple-occlusion --no-reasoning --report "$work/direct.json" >/dev/null 2>&1
+check "the bag gives the direct run's anchors, frame for frame" "$python" -c "
+import json, sys
+bag = json.load(open('$work/bag.json')); direct = json.load(open('$work/direct.json'))
+assert bag['input']['kind'] == 'bag', bag['input']
+b = bag['frames']; d = direct['frames'][:len(b)]
+assert len(b) == 45, len(b)
+decided = lambda f: [(p['anchor'], p['action']) for p in f['percepts']]
+placed = lambda f: [(a['id'], [round(v, 6) for v in a['position']]) for a in f['anchors']]
+sys.exit(0 if all(decided(x) == decided(y) and placed(x) == placed(y) for x, y in zip(b, d)) else 1)"
+rm -f "$work/so.bag"
+printf 'not a bag' >"$work/junk.bag"
+"$anchorlab" run --bag "$work/junk.bag" --report "$work/junk_bag.json" >/dev/null 2>"$work/err"
+check "junk bag: exit 1" [ $? -eq 1 ]
+check "junk bag: one line naming it" sh -c "grep -qF '$work/junk.bag' '$work/err' && [ \$(wc -l <'$work/err') -eq 1 ]"
+check "junk bag: no report" [ ! -e "$work/junk_bag.json" ]
+"$anchorlab" export --scenario simple-occlusion --frames 1 --kinect2-base /other --bag "$work/other.bag" >/dev/null 2>&1
+"$anchorlab" run --bag "$work/other.bag" >/dev/null 2>"$work/err"
+check "bag without the topics: says what it holds" contains "$work/err" "it holds /other/qhd/camera_info"
+"$anchorlab" run --bag "$work/other.bag" --resolution 4k >/dev/null 2>"$work/err"
+check "bag with a bad resolution: says so" contains "$work/err" "expected sd, qhd or hd"
+
 # A percept file given by path, and a plain OpenCV SVM as the matcher.
 "$make_models" "$work" || failed=$((failed + 1))
 "$anchorlab" run --percepts "$source_dir/resources/sequences/tabletop.jsonl" \

@@ -42,10 +42,13 @@ std::size_t exportBag(sensing::FrameSource& frames, const std::string& path,
   try {
     rosbag::Bag bag;
     bag.open(temporary, rosbag::bagmode::Write);
+    bag.setCompression(params.compress ? rosbag::compression::LZ4
+                                       : rosbag::compression::Uncompressed);
     frames.rewind();
     sensing::RgbdFrame frame;
-    while (frames.next(frame)) {
-      const ::ros::Time stamp(params.start_s + frame.time_s);
+    while ((params.max_frames == 0 || written < params.max_frames) && frames.next(frame)) {
+      // Whole seconds plus a duration: a double of 1.7e9 + t would lose the nanoseconds.
+      const ::ros::Time stamp = ::ros::Time(params.start_s, 0) + ::ros::Duration(frame.time_s);
       if (written == 0 && frame.target_frame != "camera") {
         bag.write(Kinect2Topics::kTfStatic, stamp, cameraPose(frame, stamp, params.frame_id));
       }

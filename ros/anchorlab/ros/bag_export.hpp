@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include <anchorlab/ros/kinect2_topics.hpp>
@@ -13,9 +14,14 @@ struct BagExportParams {
   Kinect2Topics topics;
   /// Frame id of the cloud and images (kinect2_bridge's optical frame).
   std::string frame_id = "kinect2_rgb_optical_frame";
-  /// Stamp of the first frame, seconds since the epoch; later frames add their stream time.
+  /// Stamp of stream time 0, whole seconds since the epoch; a frame adds its stream time.
   /// Fixed, so an export is the same file every time.
-  double start_s = 1.7e9;
+  std::uint32_t start_s = 1700000000;
+  /// Chunk compression: LZ4 shrinks a qHD cloud (16.6 MB, mostly padding and NaN) several
+  /// times at little cost; `rosbag play` reads it as it is.
+  bool compress = true;
+  /// Frames written at most (0: all).
+  std::size_t max_frames = 0;
 };
 
 /// Writes every frame of `frames` to a new bag at `path` in kinect2_bridge layout (cloud, colour

@@ -32,7 +32,9 @@ void MainWindow::createAnnotation() {
   dock->setObjectName(QStringLiteral("annotation_dock"));
   dock->setWidget(annotation_panel_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
-  tabifyDockWidget(findChild<QDockWidget*>(QStringLiteral("query_dock")), dock);
+  QDockWidget* query_dock = findChild<QDockWidget*>(QStringLiteral("query_dock"));
+  tabifyDockWidget(query_dock, dock);
+  query_dock->raise();  // freezing raises the annotation tab
 
   auto* menu = menuBar()->addMenu(tr("&Annotate"));
   menu->addAction(tr("&Label store…"), this, &MainWindow::chooseStoreFile);

@@ -326,6 +326,9 @@ void MainWindow::setSourceFactory(SourceFactory factory, const QStringList& scen
   open_menu_->addAction(tr("Recorded sequence…"), this, [pick, this] {
     pick(SourceRequest::Kind::kSequence, tr("Open a recorded sequence directory"), {});
   });
+  open_menu_->addAction(tr("Rosbag (kinect2_bridge)…"), this, [pick, this] {
+    pick(SourceRequest::Kind::kBag, tr("Open a rosbag"), tr("Rosbags (*.bag)"));
+  });
   open_menu_->addAction(tr("Percept file…"), this, [pick, this] {
     pick(SourceRequest::Kind::kPercepts, tr("Open a percept file"),
          tr("Percepts (*.jsonl *.json)"));

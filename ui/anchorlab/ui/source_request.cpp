@@ -8,8 +8,9 @@ namespace {
 
 using Kind = SourceRequest::Kind;
 
-const std::array<std::pair<Kind, const char*>, 4> kPrefixes = {
-    {{Kind::kScenario, "scenario"},
+const std::array<std::pair<Kind, const char*>, 5> kPrefixes = {
+    {{Kind::kBag, "bag"},
+     {Kind::kScenario, "scenario"},
      {Kind::kScenarioFile, "scenario-file"},
      {Kind::kSequence, "sequence"},
      {Kind::kPercepts, "percepts"}}};

@@ -17,6 +17,7 @@ struct SourceRequest {
     kScenarioFile,  ///< a scenario file (JSON)
     kSequence,      ///< a recorded RGB-D sequence directory
     kPercepts,      ///< a percept file (JSON Lines)
+    kBag,           ///< a rosbag in kinect2_bridge layout
   };
   Kind kind = Kind::kScenario;
   /// The name, file or directory.

@@ -1,0 +1,106 @@
+// The ROS inputs of the command line, in builds with anchorlab_ros (ros_inputs_missing.cpp
+// stands in otherwise).
+#include "ros_inputs.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <optional>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/rosbag_source.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/scenario_frame_source.hpp>
+
+#include "app_options.hpp"
+
+namespace anchorlab::app {
+namespace {
+
+ros::Kinect2Topics topicsFrom(const QCommandLineParser& parser, const std::string& resolution) {
+  ros::Kinect2Topics topics;
+  topics.base = parser.value("kinect2-base").toStdString();
+  topics.resolution =
+      parser.isSet("resolution") ? parser.value("resolution").toStdString() : resolution;
+  topics.check();
+  return topics;
+}
+
+}  // namespace
+
+void addBagOptions(QCommandLineParser& parser) {
+  parser.addOption({"bag",
+                    "A rosbag in kinect2_bridge layout (cloud, colour and depth images, camera "
+                    "info; a camera pose on /tf_static) to play instead of a scenario.",
+                    "FILE"});
+  parser.addOption({"kinect2-base", "Base of the kinect2_bridge topics (default /kinect2).", "NAME",
+                    "/kinect2"});
+  parser.addOption({"resolution", "kinect2_bridge resolution: sd, qhd (default) or hd.", "RES"});
+}
+
+std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser) {
+  return bagFramesAt(parser.value("bag").toStdString(), parser);
+}
+
+std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
+                                                  const QCommandLineParser& parser) {
+  return std::make_unique<ros::RosbagSource>(path, topicsFrom(parser, "qhd"));
+}
+
+int exportCommand(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Writes a simulated scenario as a rosbag in kinect2_bridge layout: per frame the organized "
+      "cloud, the registered colour and depth images and the camera info on "
+      "BASE/RES/{points,image_color_rect,image_depth_rect,camera_info}, and the camera's pose "
+      "on /tf_static. `rosbag play` and RViz show it; `anchorlab run --bag` plays it.");
+  parser.addHelpOption();
+  parser.addPositionalArgument("export", "The export verb.");
+  parser.addOption({"scenario", "A shipped scenario by name, or a scenario file.", "NAME|FILE"});
+  parser.addOption({"seed", "Overrides the scenario's seed.", "S"});
+  parser.addOption({"bag", "The bag to write (replaced when it exists).", "OUT.bag"});
+  parser.addOption({"kinect2-base", "Base of the topics (default /kinect2).", "NAME", "/kinect2"});
+  parser.addOption({"frames", "Write only the first N frames.", "N"});
+  parser.addOption({"uncompressed", "Write without LZ4 chunk compression."});
+  parser.addOption({"resolution",
+                    "Resolution in the topic names (default: the scenario camera's, sd or qhd).",
+                    "RES"});
+  if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "export")) {
+    return *exit;
+  }
+  try {
+    if (!parser.isSet("scenario") || !parser.isSet("bag")) {
+      throw InputError("--scenario and --bag are required (see anchorlab export --help)");
+    }
+    std::optional<std::uint64_t> seed;
+    if (parser.isSet("seed")) {
+      bool ok = false;
+      seed = parser.value("seed").toULongLong(&ok);
+      if (!ok) {
+        throw InputError("--seed: expected a whole number ≥ 0");
+      }
+    }
+    sim::Scenario scenario = sim::resolveScenario(parser.value("scenario").toStdString());
+    ros::BagExportParams params;
+    params.topics = topicsFrom(parser, scenario.camera_preset);
+    params.compress = !parser.isSet("uncompressed");
+    if (parser.isSet("frames")) {
+      bool ok = false;
+      params.max_frames = parser.value("frames").toULongLong(&ok);
+      if (!ok || params.max_frames == 0) {
+        throw InputError("--frames: expected a whole number ≥ 1");
+      }
+    }
+    sim::ScenarioFrameSource frames(std::move(scenario), seed);
+    const std::string out = parser.value("bag").toStdString();
+    const std::size_t written = ros::exportBag(frames, out, params);
+    std::printf("wrote %zu frames of %s to %s on %s/%s/…\n", written, frames.name().c_str(),
+                out.c_str(), params.topics.base.c_str(), params.topics.resolution.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "anchorlab export: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace anchorlab::app

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <memory>
+
+#include <QCommandLineParser>
+#include <QStringList>
+
+#include <anchorlab/sensing/frame_source.hpp>
+
+namespace anchorlab::app {
+
+/// Adds --bag, --kinect2-base and --resolution (the kinect2_bridge topics of a bag).
+void addBagOptions(QCommandLineParser& parser);
+
+/// The frames of the --bag of `parser` (kinect2_bridge layout). Throws InputError naming the
+/// file, or saying that this build has no ROS.
+std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser);
+/// The frames of the bag at `path`, with the topics of `parser` (the window's File ▸ Open).
+std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
+                                                  const QCommandLineParser& parser);
+
+/// `anchorlab export --scenario NAME|FILE --bag OUT.bag [--seed S]`: a simulated scenario
+/// written as kinect2_bridge would publish it, so `rosbag play` and RViz show it.
+int exportCommand(const QStringList& arguments);
+
+}  // namespace anchorlab::app
