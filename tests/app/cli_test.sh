@@ -227,7 +227,7 @@ expect_error "unknown scenario" "no-such-game" --scenario no-such-game
 printf '{"name": "x", "duration": 1, "fps": 0, "objects": [], "timeline": []}' >"$work/fps.json"
 expect_error "bad scenario field" "$work/fps.json: /fps:" --scenario "$work/fps.json"
 expect_error "bad seed" "--seed: expected a whole number" --scenario shell-game --seed minus-one
-expect_error "two inputs" "give one of --percepts, --scenario and --sequence" --scenario shell-game --percepts "$work/bad.jsonl"
+expect_error "two inputs" "give one of --percepts, --scenario, --sequence and --bag" --scenario shell-game --percepts "$work/bad.jsonl"
 expect_error "bad --perception" "--perception: expected pcl or oracle, got 'magic'" --scenario simple-occlusion --perception magic
 expect_error "oracle without truth" "--perception oracle needs a scenario" --percepts builtin:tabletop --perception oracle
 expect_error "bad --classifier" "--classifier" --scenario simple-occlusion --classifier "magic:thing"

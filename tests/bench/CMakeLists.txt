@@ -27,3 +27,10 @@ target_link_libraries(anchorlab_ddc_bench PRIVATE anchorlab_reasoning benchmark:
                       anchorlab_warnings)
 # The shell-game case loads models/reasoning/shell-game.pl from the source tree.
 target_compile_definitions(anchorlab_ddc_bench PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# kinect2_bridge PointCloud2 and images ↔ frames, sd and qhd (issue 8), where ROS is built.
+if(TARGET anchorlab_ros)
+  add_executable(anchorlab_ros_bench ros_bench.cpp)
+  target_link_libraries(anchorlab_ros_bench PRIVATE anchorlab_ros benchmark::benchmark
+                        anchorlab_warnings)
+endif()
