@@ -22,6 +22,7 @@ set(ANCHORLAB_ROS_FOUND ON PARENT_SCOPE)
 add_library(anchorlab_ros STATIC
   anchorlab/ros/kinect2_topics.cpp
   anchorlab/ros/kinect2_messages.cpp
+  anchorlab/ros/stamp_synchronizer.cpp
   anchorlab/ros/rosbag_source.cpp
   anchorlab/ros/bag_export.cpp
 )

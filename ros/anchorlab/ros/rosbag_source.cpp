@@ -1,4 +1,3 @@
-#include <cstdio>
 #include <optional>
 #include <set>
 
@@ -13,32 +12,15 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
+#include <anchorlab/ros/stamp_synchronizer.hpp>
 
 namespace anchorlab::ros {
-namespace {
-
-/// The messages of one stamp as they arrive.
-struct Partial {
-  sensor_msgs::PointCloud2::ConstPtr points;
-  sensor_msgs::Image::ConstPtr color;
-  sensor_msgs::Image::ConstPtr depth;
-  sensor_msgs::CameraInfo::ConstPtr info;
-  bool complete() const { return points && color && depth && info; }
-};
-
-std::string stampText(const ::ros::Time& stamp) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%u.%09u", stamp.sec, stamp.nsec);
-  return text;
-}
-
-}  // namespace
 
 struct RosbagSource::Playback {
   rosbag::Bag bag;
   std::unique_ptr<rosbag::View> view;
   rosbag::View::iterator next;
-  std::map<::ros::Time, Partial> pending;
+  StampSynchronizer sync;
   std::optional<::ros::Time> first_stamp;
   /// The camera pose from /tf_static: parent frame and transform, by child frame.
   std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> poses;
@@ -108,60 +90,43 @@ bool RosbagSource::next(sensing::RgbdFrame& frame) {
   Playback& p = *playback_;
   while (p.next != p.view->end()) {
     const rosbag::MessageInstance& m = *p.next;
-    std::optional<::ros::Time> stamp;
-    Partial* partial = nullptr;
-    const auto slot = [&](const ::ros::Time& s) -> Partial& {
-      stamp = s;
-      return p.pending[s];
-    };
+    std::optional<Kinect2Set> done;
     try {
       if (m.getTopic() == topics_.points()) {
-        auto message = m.instantiate<sensor_msgs::PointCloud2>();
-        if (message) {
-          partial = &slot(message->header.stamp);
-          partial->points = message;
+        if (const auto message = m.instantiate<sensor_msgs::PointCloud2>()) {
+          done = p.sync.add(message);
         }
       } else if (m.getTopic() == topics_.cameraInfo()) {
-        auto message = m.instantiate<sensor_msgs::CameraInfo>();
-        if (message) {
-          partial = &slot(message->header.stamp);
-          partial->info = message;
+        if (const auto message = m.instantiate<sensor_msgs::CameraInfo>()) {
+          done = p.sync.add(message);
         }
-      } else {
-        auto message = m.instantiate<sensor_msgs::Image>();
-        if (message) {
-          partial = &slot(message->header.stamp);
-          (m.getTopic() == topics_.color() ? partial->color : partial->depth) = message;
-        }
+      } else if (const auto message = m.instantiate<sensor_msgs::Image>()) {
+        done =
+            m.getTopic() == topics_.color() ? p.sync.addColor(message) : p.sync.addDepth(message);
       }
     } catch (const std::exception& e) {
       warnings_.push_back(path_ + ": " + m.getTopic() + ": unreadable message skipped (" +
                           e.what() + ")");
     }
     ++p.next;
-    if (partial == nullptr || !partial->complete()) {
+    for (const std::string& warning : p.sync.takeWarnings()) {
+      warnings_.push_back(path_ + ": " + warning);
+    }
+    if (!done) {
       continue;
     }
-    // Older stamps still waiting will not be completed: kinect2_bridge publishes in order.
-    for (auto it = p.pending.begin(); it != p.pending.end() && it->first < *stamp;) {
-      warnings_.push_back(path_ + ": stamp " + stampText(it->first) +
-                          " lacks some of its four messages, skipped");
-      it = p.pending.erase(it);
-    }
-    const Partial done = *partial;
-    p.pending.erase(*stamp);
+    const ::ros::Time stamp = done->points->header.stamp;
     if (!p.first_stamp) {
-      p.first_stamp = *stamp;
+      p.first_stamp = stamp;
     }
     try {
-      frame =
-          fromMessages(*done.points, *done.color, *done.depth, *done.info,
-                       (*stamp - *p.first_stamp).toSec(), path_ + ": stamp " + stampText(*stamp));
+      frame = fromMessages(*done->points, *done->color, *done->depth, *done->info,
+                           (stamp - *p.first_stamp).toSec(), path_ + ": stamp " + stampText(stamp));
     } catch (const InputError& e) {
       warnings_.push_back(std::string(e.what()) + "; frame skipped");
       continue;
     }
-    const auto pose = p.poses.find(done.points->header.frame_id);
+    const auto pose = p.poses.find(done->points->header.frame_id);
     if (pose != p.poses.end()) {
       frame.target_frame = pose->second.first;
       frame.camera_to_target = pose->second.second;
