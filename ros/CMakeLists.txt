@@ -25,6 +25,7 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/stamp_synchronizer.cpp
   anchorlab/ros/rosbag_source.cpp
   anchorlab/ros/bag_export.cpp
+  anchorlab/ros/ros_topic_source.cpp
 )
 add_library(anchorlab::ros ALIAS anchorlab_ros)
 target_include_directories(anchorlab_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,231 @@
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/kinect2_messages.hpp>
+#include <anchorlab/ros/ros_topic_source.hpp>
+#include <anchorlab/ros/stamp_synchronizer.hpp>
+
+namespace anchorlab::ros {
+namespace {
+
+/// ros::init once per process; no SIGINT handler of ROS's (the application owns its signals).
+void initRosOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    int argc = 0;
+    ::ros::init(argc, nullptr, "anchorlab",
+                ::ros::init_options::AnonymousName | ::ros::init_options::NoSigintHandler |
+                    ::ros::init_options::NoRosout);
+  });
+}
+
+constexpr std::size_t kKeptFrames = 2;
+
+}  // namespace
+
+struct RosTopicSource::Node {
+  explicit Node(Kinect2Topics wanted) : topics(std::move(wanted)) {}
+
+  Kinect2Topics topics;
+  std::unique_ptr<::ros::NodeHandle> handle;
+  std::thread spinner;
+  std::vector<::ros::Subscriber> subscribers;
+  std::thread watchdog;
+  std::atomic<bool> stopping{false};
+
+  mutable std::mutex mutex;
+  std::condition_variable arrived;
+  StampSynchronizer sync;
+  std::deque<Kinect2Set> ready;
+  std::vector<std::string> warnings;
+  std::string status = "starting";
+  int subscriptions = 0;
+  bool stopped = false;
+  /// Stamps of the first and the last frame handed out (next() thread only).
+  std::optional<::ros::Time> first_stamp;
+  std::optional<::ros::Time> last_stamp;
+
+  int received = 0;
+
+  void keep(const std::optional<Kinect2Set>& done) {
+    ++received;
+    // Called on the spinner thread with `mutex` held.
+    for (const std::string& w : sync.takeWarnings()) {
+      warnings.push_back(topics.points() + ": " + w);
+    }
+    if (!done) {
+      return;
+    }
+    ready.push_back(*done);
+    while (ready.size() > kKeptFrames) {
+      warnings.push_back(topics.points() + ": stamp " +
+                         stampText(ready.front().points->header.stamp) +
+                         " dropped: frames come faster than they are processed");
+      ready.pop_front();
+    }
+    status = "receiving";
+    arrived.notify_all();
+  }
+
+  void subscribe() {
+    subscribers.clear();
+    ::ros::NodeHandle& nh = *handle;
+    // Explicit boost::functions: given a lambda, roscpp's subscribe overloads pick one that
+    // registers but never delivers (seen here: 0 messages with a publisher connected).
+    const boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)> on_points =
+        [this](const sensor_msgs::PointCloud2::ConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          keep(sync.add(m));
+        };
+    const boost::function<void(const sensor_msgs::Image::ConstPtr&)> on_color =
+        [this](const sensor_msgs::Image::ConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          keep(sync.addColor(m));
+        };
+    const boost::function<void(const sensor_msgs::Image::ConstPtr&)> on_depth =
+        [this](const sensor_msgs::Image::ConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          keep(sync.addDepth(m));
+        };
+    const boost::function<void(const sensor_msgs::CameraInfo::ConstPtr&)> on_info =
+        [this](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          keep(sync.add(m));
+        };
+    subscribers.push_back(nh.subscribe<sensor_msgs::PointCloud2>(topics.points(), 2, on_points));
+    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.color(), 2, on_color));
+    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.depth(), 2, on_depth));
+    subscribers.push_back(nh.subscribe<sensor_msgs::CameraInfo>(topics.cameraInfo(), 2, on_info));
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++subscriptions;
+  }
+
+  /// Twice a second: is the master there? Subscribes when it (re)appears, so a restarted
+  /// master learns of this node again; says what is missing.
+  void watch() {
+    bool master_up = false;
+    while (!stopping) {
+      const bool up = ::ros::master::check();
+      if (up && !master_up) {
+        subscribe();
+      }
+      master_up = up;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!up) {
+          status = "waiting for the ROS master at " + ::ros::master::getURI();
+        } else if (ready.empty() && status != "receiving") {
+          status = subscribers.empty() || subscribers.front().getNumPublishers() == 0
+                       ? "waiting for " + topics.points() + " (no publisher)"
+                       : "waiting for a complete frame on " + topics.points() + " (" +
+                             std::to_string(received) + " messages)";
+        }
+      }
+      for (int i = 0; i < 5 && !stopping; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+  }
+};
+
+RosTopicSource::RosTopicSource(Kinect2Topics topics) : topics_(std::move(topics)) {
+  topics_.check();
+  initRosOnce();
+  node_ = std::make_unique<Node>(topics_);
+  // Short master timeouts: the watchdog polls instead of roscpp retrying for ever.
+  ::ros::master::setRetryTimeout(::ros::WallDuration(0.5));
+  node_->handle = std::make_unique<::ros::NodeHandle>();
+  // The callbacks run here: the node's global queue, served until the source goes.
+  node_->spinner = std::thread([node = node_.get()] {
+    while (!node->stopping) {
+      ::ros::getGlobalCallbackQueue()->callAvailable(::ros::WallDuration(0.1));
+    }
+  });
+  node_->watchdog = std::thread([node = node_.get()] { node->watch(); });
+}
+
+RosTopicSource::~RosTopicSource() {
+  stop();
+  node_->stopping = true;
+  if (node_->watchdog.joinable()) {
+    node_->watchdog.join();
+  }
+  if (node_->spinner.joinable()) {
+    node_->spinner.join();
+  }
+  node_->subscribers.clear();
+}
+
+void RosTopicSource::stop() {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  node_->stopped = true;
+  node_->arrived.notify_all();
+}
+
+std::string RosTopicSource::status() const {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  return node_->status;
+}
+
+int RosTopicSource::subscriptions() const {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  return node_->subscriptions;
+}
+
+bool RosTopicSource::next(sensing::RgbdFrame& frame) {
+  warnings_.clear();
+  while (true) {
+    std::unique_lock<std::mutex> lock(node_->mutex);
+    const auto ready = [this] { return node_->stopped || !node_->ready.empty(); };
+    if (timeout_s_ > 0.0) {
+      if (!node_->arrived.wait_for(lock, std::chrono::duration<double>(timeout_s_), ready)) {
+        warnings_.insert(warnings_.end(), node_->warnings.begin(), node_->warnings.end());
+        node_->warnings.clear();
+        warnings_.push_back(name() + ": " + node_->status + " (gave up after " +
+                            std::to_string(timeout_s_) + " s)");
+        return false;
+      }
+    } else {
+      node_->arrived.wait(lock, ready);
+    }
+    warnings_.insert(warnings_.end(), node_->warnings.begin(), node_->warnings.end());
+    node_->warnings.clear();
+    if (node_->stopped) {
+      return false;
+    }
+    const Kinect2Set set = node_->ready.front();
+    node_->ready.pop_front();
+    lock.unlock();
+    const ::ros::Time stamp = set.points->header.stamp;
+    if (node_->last_stamp && stamp <= *node_->last_stamp) {
+      // A replayed bag starting over, or a camera clock that jumped: stream time never goes
+      // back.
+      warnings_.push_back(name() + ": stamp " + stampText(stamp) + " is not after " +
+                          stampText(*node_->last_stamp) + "; frame skipped");
+      continue;
+    }
+    if (!node_->first_stamp) {
+      node_->first_stamp = stamp;
+    }
+    try {
+      frame = fromMessages(*set.points, *set.color, *set.depth, *set.info,
+                           (stamp - *node_->first_stamp).toSec(),
+                           name() + ": stamp " + stampText(stamp));
+      node_->last_stamp = stamp;
+      return true;
+    } catch (const InputError& e) {
+      warnings_.push_back(std::string(e.what()) + "; frame skipped");
+    }
+  }
+}
+
+}  // namespace anchorlab::ros

@@ -1,0 +1,125 @@
+// Live topics against a real roscore on a free loopback port: a bag exported from the shell game
+// played by `rosbag play` arrives as frames; the source says what it waits for without a master,
+// and subscribes again when the master restarts.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/ros_topic_source.hpp>
+
+#include "child_process.hpp"
+#include "ros_test_support.hpp"
+
+namespace anchorlab::ros {
+namespace {
+
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  socklen_t length = sizeof address;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  const int port = ntohs(address.sin_port);
+  ::close(fd);
+  return port;
+}
+
+bool waitFor(const std::function<bool()>& condition, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return condition();
+}
+
+TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("anchorlab-ros-live-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int port = freePort();
+  const std::string uri = "http://127.0.0.1:" + std::to_string(port);
+  // Before the node starts: ROS reads these once, at ros::init.
+  ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
+  ::setenv("ROS_IP", "127.0.0.1", 1);
+  ::setenv("ROS_HOME", dir.c_str(), 1);
+  ::setenv("ROS_LOG_DIR", dir.c_str(), 1);
+
+  // `rosbag play -d 1` waits after advertising, so the source's subscriptions are connected
+  // before the first frame goes out (nothing is latched), and `-r 0.25` leaves the 16 MB
+  // clouds time to cross before the player exits (it drops what it has not sent). Two short bags of
+  // the shell game, the second stamped later (a camera that went on).
+  auto frames = test::shellGameFrames(8);
+  BagExportParams params;
+  exportBag(*frames, (dir / "first.bag").string(), params);
+  params.start_s += 100;
+  exportBag(*frames, (dir / "second.bag").string(), params);
+  const std::string log = (dir / "ros.log").string();
+
+  RosTopicSource source(Kinect2Topics{});
+  source.setTimeout(30.0);
+  ASSERT_TRUE(waitFor([&] { return source.status().find("waiting for the ROS master") == 0; }, 5))
+      << source.status();
+  EXPECT_NE(source.status().find(uri), std::string::npos) << source.status();
+
+  auto roscore = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
+  ASSERT_TRUE(waitFor([&] { return source.subscriptions() == 1; }, 30)) << source.status();
+  ASSERT_TRUE(
+      waitFor([&] { return source.status().find("(no publisher)") != std::string::npos; }, 5))
+      << source.status();
+
+  auto player = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"rosbag", "play", "-q", "-d", "1", "-r", "0.25",
+                               (dir / "first.bag").string()},
+      log);
+  sensing::RgbdFrame frame;
+  ASSERT_TRUE(source.next(frame)) << (source.warnings().empty() ? "" : source.warnings().back());
+  EXPECT_EQ(frame.bgr.cols, 960);
+  EXPECT_EQ(frame.points.rows, 540);
+  EXPECT_GT(frame.intrinsics.fx, 0.0);
+  EXPECT_EQ(frame.target_frame, "camera");
+  const double first_time = frame.time_s;
+  ASSERT_TRUE(source.next(frame));
+  EXPECT_GT(frame.time_s, first_time);
+  player.reset();
+
+  // The master goes away and comes back: the source subscribes again and frames flow.
+  roscore.reset();
+  ASSERT_TRUE(waitFor([&] { return source.status().find("waiting for the ROS master") == 0; }, 10))
+      << source.status();
+  roscore = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
+  ASSERT_TRUE(waitFor([&] { return source.subscriptions() == 2; }, 30)) << source.status();
+  player = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"rosbag", "play", "-q", "-d", "1", "-r", "0.25",
+                               (dir / "second.bag").string()},
+      log);
+  // Frames of the first bag still kept come first; then the second bag's, 100 s on.
+  bool second_bag = false;
+  for (int i = 0; i < 12 && !second_bag; ++i) {
+    ASSERT_TRUE(source.next(frame)) << (source.warnings().empty() ? "" : source.warnings().back());
+    second_bag = frame.time_s > 99.0;
+  }
+  EXPECT_TRUE(second_bag);
+
+  source.stop();
+  EXPECT_FALSE(source.next(frame));
+  player.reset();
+  roscore.reset();
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace anchorlab::ros
