@@ -125,13 +125,15 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     classification::checkClassifierModel(inputs.params.classifier.model, "--classifier");
   }
   const int inputs_given = (parser.isSet("percepts") ? 1 : 0) + (parser.isSet("scenario") ? 1 : 0) +
-                           (parser.isSet("sequence") ? 1 : 0) + (parser.isSet("bag") ? 1 : 0);
+                           (parser.isSet("sequence") ? 1 : 0) + (parser.isSet("bag") ? 1 : 0) +
+                           (parser.isSet("ros") ? 1 : 0);
   if (inputs_given > 1) {
-    throw InputError("give one of --percepts, --scenario, --sequence and --bag");
+    throw InputError("give one of --percepts, --scenario, --sequence, --bag and --ros");
   }
   const std::string perception = perceptionChoice(parser);
   if (parser.isSet("perception") &&
-      (parser.isSet("percepts") || parser.isSet("sequence") || parser.isSet("bag")) &&
+      (parser.isSet("percepts") || parser.isSet("sequence") || parser.isSet("bag") ||
+       parser.isSet("ros")) &&
       perception == "oracle") {
     throw InputError("--perception oracle needs a scenario: only the simulator knows the truth");
   }
@@ -152,6 +154,11 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     inputs.source = std::make_unique<pipeline::SequenceSource>(
         path == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
                                                : pipeline::readPerceptSequenceFile(path));
+  } else if (parser.isSet("ros")) {
+    if (seed) {
+      throw InputError("--seed applies to scenarios only");
+    }
+    inputs.source = perceivingSource(rosFrames(parser), makePerception(inputs.params));
   } else if (parser.isSet("bag")) {
     if (seed) {
       throw InputError("--seed applies to scenarios only");

@@ -8,6 +8,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/ros_topic_source.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
@@ -33,6 +34,13 @@ void addBagOptions(QCommandLineParser& parser) {
                     "A rosbag in kinect2_bridge layout (cloud, colour and depth images, camera "
                     "info; a camera pose on /tf_static) to play instead of a scenario.",
                     "FILE"});
+  parser.addOption({"ros",
+                    "Live frames from kinect2_bridge's topics on the ROS master of "
+                    "ROS_MASTER_URI instead of a scenario."});
+  parser.addOption({"ros-timeout",
+                    "With --ros: the input ends after this many seconds without a frame "
+                    "(default 10).",
+                    "SECONDS", "10"});
   parser.addOption({"kinect2-base", "Base of the kinect2_bridge topics (default /kinect2).", "NAME",
                     "/kinect2"});
   parser.addOption({"resolution", "kinect2_bridge resolution: sd, qhd (default) or hd.", "RES"});
@@ -40,6 +48,17 @@ void addBagOptions(QCommandLineParser& parser) {
 
 std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser) {
   return bagFramesAt(parser.value("bag").toStdString(), parser);
+}
+
+std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser) {
+  bool ok = false;
+  const double timeout_s = parser.value("ros-timeout").toDouble(&ok);
+  if (!ok || timeout_s <= 0.0) {
+    throw InputError("--ros-timeout: expected seconds > 0");
+  }
+  auto source = std::make_unique<ros::RosTopicSource>(topicsFrom(parser, "qhd"));
+  source->setTimeout(timeout_s);
+  return source;
 }
 
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,

@@ -16,12 +16,19 @@ constexpr const char* kNoRos =
 
 void addBagOptions(QCommandLineParser& parser) {
   parser.addOption({"bag", "A rosbag to play (needs a build with ROS).", "FILE"});
+  parser.addOption({"ros", "Live kinect2_bridge topics (needs a build with ROS)."});
+  parser.addOption(
+      {"ros-timeout", "With --ros: seconds without a frame that end it.", "SECONDS", "10"});
   parser.addOption({"kinect2-base", "Base of the kinect2_bridge topics.", "NAME", "/kinect2"});
   parser.addOption({"resolution", "kinect2_bridge resolution: sd, qhd or hd.", "RES"});
 }
 
 std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser) {
   return bagFramesAt({}, parser);
+}
+
+std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& /*parser*/) {
+  throw InputError(std::string("--ros: ") + kNoRos);
 }
 
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& /*path*/,

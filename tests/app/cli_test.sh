@@ -190,6 +190,27 @@ check "bag without the topics: says what it holds" contains "$work/err" "it hold
 "$anchorlab" run --bag "$work/other.bag" --resolution 4k >/dev/null 2>"$work/err"
 check "bag with a bad resolution: says so" contains "$work/err" "expected sd, qhd or hd"
 
+# --ros: live kinect2_bridge topics from a real roscore on a free loopback port, with
+# `rosbag play` of an exported bag as the camera; the run ends after --ros-timeout quiet seconds.
+port=$("$python" -c "import socket; s=socket.socket(); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
+export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$work/ros" ROS_LOG_DIR="$work/ros"
+"$anchorlab" export --scenario simple-occlusion --frames 6 --bag "$work/live.bag" >/dev/null 2>&1
+setsid roscore -p "$port" >"$work/roscore.log" 2>&1 &
+roscore_pid=$!
+"$anchorlab" run --ros --ros-timeout 15 --no-reasoning --report "$work/live.json" >"$work/live.out" 2>&1 &
+run_pid=$!
+sleep 4
+timeout 60 rosbag play -q -d 1 -r 0.25 "$work/live.bag" >/dev/null 2>&1
+wait "$run_pid"
+check "run --ros exits 0" [ $? -eq 0 ]
+kill -INT -- -"$roscore_pid" 2>/dev/null; wait "$roscore_pid" 2>/dev/null
+check "run --ros report matches its schema" validate run-report.schema.json "$work/live.json"
+check "run --ros anchored the live frames" "$python" -c "
+import json, sys; r = json.load(open('$work/live.json'))
+sys.exit(0 if r['input']['kind'] == 'ros' and len(r['frames']) >= 2 and r['summary']['anchors'] >= 2 else 1)"
+unset ROS_MASTER_URI ROS_IP ROS_HOME ROS_LOG_DIR
+rm -f "$work/live.bag"
+
 # A percept file given by path, and a plain OpenCV SVM as the matcher.
 "$make_models" "$work" || failed=$((failed + 1))
 "$anchorlab" run --percepts "$source_dir/resources/sequences/tabletop.jsonl" \
@@ -227,7 +248,7 @@ expect_error "unknown scenario" "no-such-game" --scenario no-such-game
 printf '{"name": "x", "duration": 1, "fps": 0, "objects": [], "timeline": []}' >"$work/fps.json"
 expect_error "bad scenario field" "$work/fps.json: /fps:" --scenario "$work/fps.json"
 expect_error "bad seed" "--seed: expected a whole number" --scenario shell-game --seed minus-one
-expect_error "two inputs" "give one of --percepts, --scenario, --sequence and --bag" --scenario shell-game --percepts "$work/bad.jsonl"
+expect_error "two inputs" "give one of --percepts, --scenario, --sequence, --bag and --ros" --scenario shell-game --percepts "$work/bad.jsonl"
 expect_error "bad --perception" "--perception: expected pcl or oracle, got 'magic'" --scenario simple-occlusion --perception magic
 expect_error "oracle without truth" "--perception oracle needs a scenario" --percepts builtin:tabletop --perception oracle
 expect_error "bad --classifier" "--classifier" --scenario simple-occlusion --classifier "magic:thing"
