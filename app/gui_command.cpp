@@ -162,6 +162,12 @@ int guiCommand(int argc, char** argv) {
                  qPrintable(parser.positionalArguments().first()));
     return 2;
   }
+  if (parser.isSet("ros")) {
+    // The worker would block on the topics between frames, and pause / restart with it.
+    std::fprintf(stderr,
+                 "anchorlab: the window does not play live topics yet; use anchorlab run --ros\n");
+    return 2;
+  }
   try {
     CommonInputs inputs = loadCommonInputs(parser);
     double speed = inputs.params.replay.speed;

@@ -209,6 +209,8 @@ check "run --ros anchored the live frames" "$python" -c "
 import json, sys; r = json.load(open('$work/live.json'))
 sys.exit(0 if r['input']['kind'] == 'ros' and len(r['frames']) >= 2 and r['summary']['anchors'] >= 2 else 1)"
 unset ROS_MASTER_URI ROS_IP ROS_HOME ROS_LOG_DIR
+QT_QPA_PLATFORM=offscreen "$anchorlab" --ros >/dev/null 2>"$work/err"
+check "the window refuses --ros for now, saying what to use" contains "$work/err" "anchorlab run --ros"
 rm -f "$work/live.bag"
 
 # A percept file given by path, and a plain OpenCV SVM as the matcher.
