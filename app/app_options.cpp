@@ -32,6 +32,19 @@ std::optional<int> parseVerbArguments(QCommandLineParser& parser, const QStringL
   return std::nullopt;
 }
 
+std::optional<std::uint64_t> seedFrom(const QCommandLineParser& parser) {
+  if (!parser.isSet("seed")) {
+    return std::nullopt;
+  }
+  bool ok = false;
+  const std::uint64_t seed = parser.value("seed").toULongLong(&ok);
+  if (!ok) {
+    throw InputError("--seed: expected a whole number ≥ 0, got '" +
+                     parser.value("seed").toStdString() + "'");
+  }
+  return seed;
+}
+
 config::Config configFrom(const QCommandLineParser& parser) {
   return parser.isSet("config")
              ? config::Config::withOverrides(parser.value("config").toStdString())
@@ -116,6 +129,55 @@ std::unique_ptr<pipeline::PerceptSource> scenarioSource(
                           std::move(perception));
 }
 
+InputChoice inputChoiceFrom(const QCommandLineParser& parser) {
+  const std::pair<const char*, InputKind> kOptions[] = {{"percepts", InputKind::kPercepts},
+                                                        {"sequence", InputKind::kSequence},
+                                                        {"bag", InputKind::kBag},
+                                                        {"ros", InputKind::kRos},
+                                                        {"scenario", InputKind::kScenario}};
+  // The simulator is the default input: the shell game, the paper's showcase.
+  InputChoice choice{InputKind::kScenario, kDefaultScenario};
+  int given = 0;
+  for (const auto& [option, kind] : kOptions) {
+    if (parser.isSet(option)) {
+      choice = {kind, kind == InputKind::kRos ? std::string() : parser.value(option).toStdString()};
+      ++given;
+    }
+  }
+  if (given > 1) {
+    throw InputError("give one of --percepts, --scenario, --sequence, --bag and --ros");
+  }
+  return choice;
+}
+
+std::unique_ptr<pipeline::PerceptSource> openInput(const InputChoice& input,
+                                                   const config::StageParams& params,
+                                                   const std::string& perception,
+                                                   std::optional<std::uint64_t> seed,
+                                                   const QCommandLineParser& parser) {
+  if (seed && input.kind != InputKind::kScenario) {
+    throw InputError("--seed applies to scenarios only");
+  }
+  switch (input.kind) {
+    case InputKind::kPercepts:
+      return std::make_unique<pipeline::SequenceSource>(
+          input.value == pipeline::kBuiltinSequenceName
+              ? pipeline::builtinSequence()
+              : pipeline::readPerceptSequenceFile(input.value));
+    case InputKind::kSequence:
+      return perceivingSource(std::make_unique<cloud::PcdSequenceSource>(input.value),
+                              makePerception(params));
+    case InputKind::kBag:
+      return perceivingSource(bagFramesAt(input.value, parser), makePerception(params));
+    case InputKind::kRos:
+      return perceivingSource(rosFrames(parser), makePerception(params));
+    case InputKind::kScenario:
+      break;
+  }
+  return scenarioSource(sim::resolveScenario(input.value), seed, params,
+                        perception == "oracle" ? nullptr : makePerception(params));
+}
+
 CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
   CommonInputs inputs;
   const config::Config config = configFrom(parser);
@@ -124,61 +186,13 @@ CommonInputs loadCommonInputs(const QCommandLineParser& parser) {
     inputs.params.classifier.model = parser.value("classifier").toStdString();
     classification::checkClassifierModel(inputs.params.classifier.model, "--classifier");
   }
-  const int inputs_given = (parser.isSet("percepts") ? 1 : 0) + (parser.isSet("scenario") ? 1 : 0) +
-                           (parser.isSet("sequence") ? 1 : 0) + (parser.isSet("bag") ? 1 : 0) +
-                           (parser.isSet("ros") ? 1 : 0);
-  if (inputs_given > 1) {
-    throw InputError("give one of --percepts, --scenario, --sequence, --bag and --ros");
-  }
+  const InputChoice input = inputChoiceFrom(parser);
   const std::string perception = perceptionChoice(parser);
-  if (parser.isSet("perception") &&
-      (parser.isSet("percepts") || parser.isSet("sequence") || parser.isSet("bag") ||
-       parser.isSet("ros")) &&
-      perception == "oracle") {
+  if (parser.isSet("perception") && input.kind != InputKind::kScenario && perception == "oracle") {
     throw InputError("--perception oracle needs a scenario: only the simulator knows the truth");
   }
-  std::optional<std::uint64_t> seed;
-  if (parser.isSet("seed")) {
-    bool ok = false;
-    seed = parser.value("seed").toULongLong(&ok);
-    if (!ok) {
-      throw InputError("--seed: expected a whole number ≥ 0, got '" +
-                       parser.value("seed").toStdString() + "'");
-    }
-  }
-  if (parser.isSet("percepts")) {
-    if (seed) {
-      throw InputError("--seed applies to scenarios only");
-    }
-    const std::string path = parser.value("percepts").toStdString();
-    inputs.source = std::make_unique<pipeline::SequenceSource>(
-        path == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
-                                               : pipeline::readPerceptSequenceFile(path));
-  } else if (parser.isSet("ros")) {
-    if (seed) {
-      throw InputError("--seed applies to scenarios only");
-    }
-    inputs.source = perceivingSource(rosFrames(parser), makePerception(inputs.params));
-  } else if (parser.isSet("bag")) {
-    if (seed) {
-      throw InputError("--seed applies to scenarios only");
-    }
-    inputs.source = perceivingSource(bagFrames(parser), makePerception(inputs.params));
-  } else if (parser.isSet("sequence")) {
-    if (seed) {
-      throw InputError("--seed applies to scenarios only");
-    }
-    inputs.source = perceivingSource(
-        std::make_unique<cloud::PcdSequenceSource>(parser.value("sequence").toStdString()),
-        makePerception(inputs.params));
-  } else {
-    // The simulator is the default input: the shell game, the paper's showcase.
-    const std::string scenario =
-        parser.isSet("scenario") ? parser.value("scenario").toStdString() : kDefaultScenario;
-    const bool oracle = perception == "oracle";
-    inputs.source = scenarioSource(sim::resolveScenario(scenario), seed, inputs.params,
-                                   oracle ? nullptr : makePerception(inputs.params));
-  }
+  inputs.seed = seedFrom(parser);
+  inputs.source = openInput(input, inputs.params, perception, inputs.seed, parser);
   inputs.matcher =
       pipeline::chooseMatcher(parser.isSet("matcher") ? parser.value("matcher").toStdString()
                                                       : inputs.params.matcher_choice,

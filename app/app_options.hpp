@@ -23,6 +23,8 @@ struct CommonInputs {
   config::StageParams params;
   std::unique_ptr<pipeline::PerceptSource> source;
   std::shared_ptr<const anchoring::Matcher> matcher;
+  /// --seed, for the scenarios the window opens later.
+  std::optional<std::uint64_t> seed;
 };
 
 /// Parses the command line of `verb` (e.g. "run"). A bad one is one line on stderr,
@@ -43,6 +45,9 @@ std::vector<sim::Scenario> scenariosFrom(const QStringList& values);
 /// `parser`.
 void addCommonOptions(QCommandLineParser& parser);
 
+/// --seed of `parser`, when given. Throws InputError for anything but a whole number ≥ 0.
+std::optional<std::uint64_t> seedFrom(const QCommandLineParser& parser);
+
 /// --perception: "pcl" (the default) or "oracle". Throws InputError for anything else.
 std::string perceptionChoice(const QCommandLineParser& parser);
 
@@ -51,6 +56,28 @@ std::string perceptionChoice(const QCommandLineParser& parser);
 std::unique_ptr<pipeline::PerceptSource> scenarioSource(
     sim::Scenario scenario, std::optional<std::uint64_t> seed, const config::StageParams& params,
     std::shared_ptr<const perception::PerceptionPipeline> perception);
+
+/// The kinds of input a run or the window plays.
+enum class InputKind { kScenario, kSequence, kPercepts, kBag, kRos };
+/// An input: its kind and its name, file or directory (empty for kRos).
+struct InputChoice {
+  InputKind kind = InputKind::kScenario;
+  std::string value;
+};
+
+/// The input the command line names: --percepts, --sequence, --bag or --ros, else --scenario,
+/// else the shell game. Throws InputError when more than one is given.
+InputChoice inputChoiceFrom(const QCommandLineParser& parser);
+
+/// Makes `input`'s percept source: perceived by PCL (or, for a scenario with `perception`
+/// "oracle", by the simulator's true masks), with `seed` for a scenario; bag topics and the
+/// --ros timeout come from `parser`. Throws InputError naming the file, or for a seed given to
+/// anything but a scenario.
+std::unique_ptr<pipeline::PerceptSource> openInput(const InputChoice& input,
+                                                   const config::StageParams& params,
+                                                   const std::string& perception,
+                                                   std::optional<std::uint64_t> seed,
+                                                   const QCommandLineParser& parser);
 
 /// Loads the configuration, the input (a --percepts file, a --sequence directory, else a
 /// --scenario rendered by the simulator, by default the shell game, perceived by PCL or the

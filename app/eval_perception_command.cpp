@@ -117,13 +117,7 @@ int evalPerceptionCommand(const QStringList& arguments) {
     if (!ok || every < 1) {
       throw InputError("--every: expected a whole number ≥ 1");
     }
-    std::optional<std::uint64_t> seed;
-    if (parser.isSet("seed")) {
-      seed = parser.value("seed").toULongLong(&ok);
-      if (!ok) {
-        throw InputError("--seed: expected a whole number ≥ 0");
-      }
-    }
+    const std::optional<std::uint64_t> seed = seedFrom(parser);
     const std::vector<sim::Scenario> scenarios =
         scenariosFrom(parser.isSet("scenario") ? parser.values("scenario") : QStringList{"all"});
     const std::unique_ptr<perception::Segmenter> segmenter =

@@ -9,11 +9,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
-#include <anchorlab/cloud/pcd_sequence_source.hpp>
-#include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
-#include <anchorlab/pipeline/builtin_sequence.hpp>
-#include <anchorlab/pipeline/sequence_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
@@ -21,9 +17,7 @@
 #include <anchorlab/ui/snapshot_types.hpp>
 
 #include "app_options.hpp"
-#include "perception_inputs.hpp"
 #include "reasoning_inputs.hpp"
-#include "ros_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -86,23 +80,14 @@ ui::SourceFactory sourceFactory(const config::StageParams& params, const std::st
                                 const QCommandLineParser* parser) {
   return [params, perception, seed,
           parser](const ui::SourceRequest& request) -> std::unique_ptr<pipeline::PerceptSource> {
-    const std::string value = request.value.toStdString();
-    switch (request.kind) {
-      case ui::SourceRequest::Kind::kScenario:
-      case ui::SourceRequest::Kind::kScenarioFile:
-        return scenarioSource(sim::resolveScenario(value), seed, params,
-                              perception == "oracle" ? nullptr : makePerception(params));
-      case ui::SourceRequest::Kind::kBag:
-        return perceivingSource(bagFramesAt(value, *parser), makePerception(params));
-      case ui::SourceRequest::Kind::kSequence:
-        return perceivingSource(std::make_unique<cloud::PcdSequenceSource>(value),
-                                makePerception(params));
-      case ui::SourceRequest::Kind::kPercepts:
-        return std::make_unique<pipeline::SequenceSource>(
-            value == pipeline::kBuiltinSequenceName ? pipeline::builtinSequence()
-                                                    : pipeline::readPerceptSequenceFile(value));
-    }
-    throw InputError("unknown source kind");
+    using Kind = ui::SourceRequest::Kind;
+    const InputKind kind = request.kind == Kind::kBag        ? InputKind::kBag
+                           : request.kind == Kind::kSequence ? InputKind::kSequence
+                           : request.kind == Kind::kPercepts ? InputKind::kPercepts
+                                                             : InputKind::kScenario;
+    // The command line's --seed redraws the scenarios opened later, and only those.
+    return openInput({kind, request.value.toStdString()}, params, perception,
+                     kind == InputKind::kScenario ? seed : std::nullopt, *parser);
   };
 }
 
@@ -203,14 +188,11 @@ int guiCommand(int argc, char** argv) {
       std::fprintf(stderr, "anchorlab: --export-anchors goes with --screenshot\n");
       return 2;
     }
-    std::optional<std::uint64_t> seed;
-    if (parser.isSet("seed")) {
-      seed = parser.value("seed").toULongLong();  // checked by loadCommonInputs
-    }
     ui::MainWindow window(&controller);
     window.setTrainingParams(inputs.params.training);
-    window.setSourceFactory(sourceFactory(inputs.params, perceptionChoice(parser), seed, &parser),
-                            shippedScenarioNames());
+    window.setSourceFactory(
+        sourceFactory(inputs.params, perceptionChoice(parser), inputs.seed, &parser),
+        shippedScenarioNames());
     if (!parser.isSet("screenshot")) {
       // Screenshots show the default layout, whatever the user arranged last time.
       window.restoreSettings();

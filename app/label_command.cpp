@@ -55,13 +55,7 @@ int labelCommand(const QStringList& arguments) {
     if (!ok || variants < 1) {
       throw InputError("--variants: expected a whole number ≥ 1");
     }
-    std::optional<std::uint64_t> seed;
-    if (parser.isSet("seed")) {
-      seed = parser.value("seed").toULongLong(&ok);
-      if (!ok) {
-        throw InputError("--seed: expected a whole number ≥ 0");
-      }
-    }
+    const std::optional<std::uint64_t> seed = seedFrom(parser);
     const config::StageParams params = config::readStageParams(configFrom(parser));
     std::vector<sim::Scenario> scenarios = scenariosFrom(parser.values("scenario"));
     // The candidates the view would show are ranked by the matcher in use.

@@ -85,15 +85,7 @@ int recordCommand(const QStringList& arguments) {
   }
   try {
     const Limits limits = readLimits(parser);
-    std::optional<std::uint64_t> seed;
-    if (parser.isSet("seed")) {
-      bool ok = false;
-      seed = parser.value("seed").toULongLong(&ok);
-      if (!ok) {
-        throw InputError("--seed: expected a whole number ≥ 0, got '" +
-                         parser.value("seed").toStdString() + "'");
-      }
-    }
+    const std::optional<std::uint64_t> seed = seedFrom(parser);
     sim::Scenario scenario = sim::resolveScenario(parser.value("scenario").toStdString());
     if (parser.isSet("camera")) {
       const QString camera = parser.value("camera");

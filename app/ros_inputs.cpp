@@ -46,10 +46,6 @@ void addBagOptions(QCommandLineParser& parser) {
   parser.addOption({"resolution", "kinect2_bridge resolution: sd, qhd (default) or hd.", "RES"});
 }
 
-std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser) {
-  return bagFramesAt(parser.value("bag").toStdString(), parser);
-}
-
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser) {
   bool ok = false;
   const double timeout_s = parser.value("ros-timeout").toDouble(&ok);
@@ -91,14 +87,7 @@ int exportCommand(const QStringList& arguments) {
     if (!parser.isSet("scenario") || !parser.isSet("bag")) {
       throw InputError("--scenario and --bag are required (see anchorlab export --help)");
     }
-    std::optional<std::uint64_t> seed;
-    if (parser.isSet("seed")) {
-      bool ok = false;
-      seed = parser.value("seed").toULongLong(&ok);
-      if (!ok) {
-        throw InputError("--seed: expected a whole number ≥ 0");
-      }
-    }
+    const std::optional<std::uint64_t> seed = seedFrom(parser);
     sim::Scenario scenario = sim::resolveScenario(parser.value("scenario").toStdString());
     ros::BagExportParams params;
     params.topics = topicsFrom(parser, scenario.camera_preset);

@@ -12,13 +12,11 @@ namespace anchorlab::app {
 /// Adds --bag, --kinect2-base and --resolution (the kinect2_bridge topics of a bag).
 void addBagOptions(QCommandLineParser& parser);
 
-/// The frames of the --bag of `parser` (kinect2_bridge layout). Throws InputError naming the
-/// file, or saying that this build has no ROS.
-std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser);
 /// Live frames from kinect2_bridge's topics on ROS_MASTER_URI (--ros); the input ends after
 /// --ros-timeout seconds without a frame.
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser);
-/// The frames of the bag at `path`, with the topics of `parser` (the window's File ▸ Open).
+/// The frames of the bag at `path` (kinect2_bridge layout), with the topics of `parser`.
+/// Throws InputError naming the file, or saying that this build has no ROS.
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
                                                   const QCommandLineParser& parser);
 

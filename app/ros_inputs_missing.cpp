@@ -23,10 +23,6 @@ void addBagOptions(QCommandLineParser& parser) {
   parser.addOption({"resolution", "kinect2_bridge resolution: sd, qhd or hd.", "RES"});
 }
 
-std::unique_ptr<sensing::FrameSource> bagFrames(const QCommandLineParser& parser) {
-  return bagFramesAt({}, parser);
-}
-
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& /*parser*/) {
   throw InputError(std::string("--ros: ") + kNoRos);
 }
