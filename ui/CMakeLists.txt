@@ -34,6 +34,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/scene_camera.cpp
   anchorlab/ui/scene_view.cpp
   anchorlab/ui/main_window_playback.cpp
+  anchorlab/ui/main_window_io.cpp
   anchorlab/ui/anchor_thumbnails.cpp
   anchorlab/ui/annotation_panel.cpp
   anchorlab/ui/main_window_annotation.cpp

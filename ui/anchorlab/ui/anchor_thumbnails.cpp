@@ -3,36 +3,66 @@
 #include <anchorlab/ui/anchor_thumbnails.hpp>
 
 namespace anchorlab::ui {
+namespace {
 
-void AnchorThumbnails::add(const pipeline::Snapshot& snapshot) {
-  if (!snapshot.view || snapshot.view->bgr.empty() || snapshot.view->bgr.type() != CV_8UC3) {
+/// The square around `percept_id`'s segment in `snapshot`'s colour image, scaled to `size`.
+QImage cutOut(const pipeline::Snapshot& snapshot, const std::string& percept_id, int size) {
+  const cv::Mat& bgr = snapshot.view->bgr;
+  for (const pipeline::PerceptOutline& outline : snapshot.view->outlines) {
+    if (outline.percept_id != percept_id || outline.box.area() == 0) {
+      continue;
+    }
+    // A square with a margin, so thumbnails of tall and flat objects compare at one scale.
+    const int side = std::max(outline.box.width, outline.box.height) * 5 / 4 + 4;
+    const cv::Point centre = (outline.box.tl() + outline.box.br()) / 2;
+    const cv::Rect square = cv::Rect(centre.x - side / 2, centre.y - side / 2, side, side) &
+                            cv::Rect(0, 0, bgr.cols, bgr.rows);
+    if (square.area() == 0) {
+      return {};
+    }
+    const cv::Mat crop = bgr(square);
+    const QImage image(crop.data, crop.cols, crop.rows, static_cast<int>(crop.step),
+                       QImage::Format_BGR888);
+    // copy(): a crop already of thumbnail size would otherwise share the frame's buffer.
+    return image.scaled(size, size, Qt::KeepAspectRatio, Qt::SmoothTransformation).copy();
+  }
+  return {};
+}
+
+}  // namespace
+
+void AnchorThumbnails::add(const SnapshotPtr& snapshot) {
+  if (!snapshot || !snapshot->view || snapshot->view->bgr.type() != CV_8UC3 ||
+      snapshot->view->bgr.empty()) {
     return;
   }
-  const cv::Mat& bgr = snapshot.view->bgr;
-  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
-  for (const pipeline::PerceptOutcome& outcome : snapshot.percepts) {
-    for (const pipeline::PerceptOutline& outline : snapshot.view->outlines) {
-      if (outline.percept_id != outcome.percept_id || outline.box.area() == 0) {
-        continue;
-      }
-      // A square around the segment, with a margin, so thumbnails of tall and flat objects
-      // compare at one scale.
-      const int side = std::max(outline.box.width, outline.box.height) * 5 / 4 + 4;
-      const cv::Point centre = (outline.box.tl() + outline.box.br()) / 2;
-      const cv::Rect square =
-          cv::Rect(centre.x - side / 2, centre.y - side / 2, side, side) & frame;
-      if (square.area() == 0) {
-        continue;
-      }
-      const cv::Mat crop = bgr(square);
-      const QImage image(crop.data, crop.cols, crop.rows, static_cast<int>(crop.step),
-                         QImage::Format_BGR888);
-      // copy(): a crop already of thumbnail size would otherwise share the frame's buffer.
-      images_.insert(
-          QString::fromStdString(outcome.anchor_id),
-          image.scaled(kSize, kSize, Qt::KeepAspectRatio, Qt::SmoothTransformation).copy());
+  for (const pipeline::PerceptOutcome& outcome : snapshot->percepts) {
+    last_seen_.insert(QString::fromStdString(outcome.anchor_id), snapshot);
+  }
+}
+
+void AnchorThumbnails::clear() {
+  last_seen_.clear();
+  cut_.clear();
+}
+
+QImage AnchorThumbnails::thumbnail(const QString& anchor_id) const {
+  const SnapshotPtr snapshot = last_seen_.value(anchor_id);
+  if (!snapshot) {
+    return {};
+  }
+  const auto cached = cut_.constFind(anchor_id);
+  if (cached != cut_.constEnd() && cached->first == snapshot->frame) {
+    return cached->second;
+  }
+  QImage image;
+  for (const pipeline::PerceptOutcome& outcome : snapshot->percepts) {
+    if (QString::fromStdString(outcome.anchor_id) == anchor_id) {
+      image = cutOut(*snapshot, outcome.percept_id, kSize);
     }
   }
+  cut_.insert(anchor_id, {snapshot->frame, image});
+  return image;
 }
 
 }  // namespace anchorlab::ui
