@@ -11,40 +11,38 @@ std::string stampText(const ::ros::Time& stamp) {
 }
 
 std::optional<Kinect2Set> StampSynchronizer::add(const sensor_msgs::PointCloud2::ConstPtr& points) {
-  pending_[points->header.stamp].points = points;
-  return settle(points->header.stamp);
+  return put(&Kinect2Set::points, points);
 }
 
 std::optional<Kinect2Set> StampSynchronizer::addColor(const sensor_msgs::Image::ConstPtr& color) {
-  pending_[color->header.stamp].color = color;
-  return settle(color->header.stamp);
+  return put(&Kinect2Set::color, color);
 }
 
 std::optional<Kinect2Set> StampSynchronizer::addDepth(const sensor_msgs::Image::ConstPtr& depth) {
-  pending_[depth->header.stamp].depth = depth;
-  return settle(depth->header.stamp);
+  return put(&Kinect2Set::depth, depth);
 }
 
 std::optional<Kinect2Set> StampSynchronizer::add(const sensor_msgs::CameraInfo::ConstPtr& info) {
-  pending_[info->header.stamp].info = info;
-  return settle(info->header.stamp);
+  return put(&Kinect2Set::info, info);
+}
+
+void StampSynchronizer::dropOldest() {
+  warnings_.push_back("stamp " + stampText(pending_.begin()->first) +
+                      " lacks some of its four messages, skipped");
+  pending_.erase(pending_.begin());
 }
 
 std::optional<Kinect2Set> StampSynchronizer::settle(const ::ros::Time& stamp) {
   const auto found = pending_.find(stamp);
   if (!found->second.complete()) {
     while (pending_.size() > max_pending_) {
-      warnings_.push_back("stamp " + stampText(pending_.begin()->first) +
-                          " lacks some of its four messages, skipped");
-      pending_.erase(pending_.begin());
+      dropOldest();
     }
     return std::nullopt;
   }
-  Kinect2Set done = found->second;
-  for (auto it = pending_.begin(); it != pending_.end() && it->first < stamp;) {
-    warnings_.push_back("stamp " + stampText(it->first) +
-                        " lacks some of its four messages, skipped");
-    it = pending_.erase(it);
+  const Kinect2Set done = found->second;
+  while (pending_.begin()->first < stamp) {
+    dropOldest();
   }
   pending_.erase(stamp);
   return done;

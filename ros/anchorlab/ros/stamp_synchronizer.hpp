@@ -40,7 +40,15 @@ class StampSynchronizer {
   void clear();
 
  private:
+  /// Files `message` in its stamp's set (`slot` says which of the four it is), then settles.
+  template <typename Ptr>
+  std::optional<Kinect2Set> put(Ptr Kinect2Set::*slot, const Ptr& message) {
+    pending_[message->header.stamp].*slot = message;
+    return settle(message->header.stamp);
+  }
   std::optional<Kinect2Set> settle(const ::ros::Time& stamp);
+  /// Drops the oldest incomplete set, with its warning.
+  void dropOldest();
 
   std::size_t max_pending_;
   std::map<::ros::Time, Kinect2Set> pending_;
