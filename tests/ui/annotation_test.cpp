@@ -26,6 +26,7 @@
 
 #include "label_store_support.hpp"
 #include "replay_test_support.hpp"
+#include "shell_game_support.hpp"
 #include "support/synthetic_pairs.hpp"
 
 namespace anchorlab::ui {
@@ -37,10 +38,7 @@ using test::kTimeoutMs;
 /// new label store.
 struct AnnotatedWindow {
   AnnotatedWindow()
-      : controller(
-            std::make_unique<pipeline::ScenarioSource>(
-                sim::resolveScenario("shell-game"), std::nullopt, sim::OracleSegmenter::Params{}),
-            {}, pipeline::chooseMatcher("default", {}), 0.0),
+      : controller(test::shellGameSource(), {}, pipeline::chooseMatcher("default", {}), 0.0),
         window(&controller),
         store_path(dir.filePath(QStringLiteral("labels.sqlite"))) {
     window.show();
@@ -253,7 +251,8 @@ TEST(Annotation, AModelTrainedInTheDialogDecidesTheNextFrame) {
   int knn_row = -1;
   for (int row = 0; row < dialog->resultCount(); ++row) {
     const learning::TrainingResult result = dialog->result(row);
-    EXPECT_GE(result.metrics.accuracy, 0.0);
+    // The generated pairs separate well: every kind learns them (k-NN scored 0.92 here).
+    EXPECT_GT(result.metrics.accuracy, 0.7) << anchoring::matcherKindName(result.kind);
     if (result.kind == anchoring::MatcherKind::kKnn &&
         result.feature_set == anchoring::FeatureSet::kWithTime) {
       knn_row = row;

@@ -36,16 +36,12 @@
 #include <anchorlab/ui/timeline_widget.hpp>
 
 #include "replay_test_support.hpp"
+#include "shell_game_support.hpp"
 
 namespace anchorlab::ui {
 namespace {
 
 using test::kTimeoutMs;
-
-std::unique_ptr<pipeline::PerceptSource> shellGame() {
-  return std::make_unique<pipeline::ScenarioSource>(sim::resolveScenario("shell-game"),
-                                                    std::nullopt, sim::OracleSegmenter::Params{});
-}
 
 std::shared_ptr<pipeline::Reasoner> smallReasoner() {
   pipeline::DdcReasoner::Params params;
@@ -57,7 +53,7 @@ std::shared_ptr<pipeline::Reasoner> smallReasoner() {
 /// The window on the shell game with the shipped matcher and a reasoner, at `speed`.
 struct ShellGameWindow {
   explicit ShellGameWindow(double speed = 0.0)
-      : controller(shellGame(), {}, pipeline::chooseMatcher("default", {}), speed),
+      : controller(test::shellGameSource(), {}, pipeline::chooseMatcher("default", {}), speed),
         window(&controller) {
     controller.setReasonerFactory(smallReasoner);
     window.show();
@@ -205,7 +201,7 @@ TEST(MonitoringWindow, ASourceThatDoesNotOpenKeepsTheCurrentOne) {
           throw std::runtime_error("broken.json: line 3: objects: expected an array");
         }
         ++made;
-        return shellGame();
+        return test::shellGameSource();
       },
       {QStringLiteral("shell-game")});
   EXPECT_FALSE(f.window.openSource({SourceRequest::Kind::kScenarioFile, "broken.json"}));

@@ -15,6 +15,12 @@
 
 namespace anchorlab::ui::test {
 
+/// The shipped shell game with the simulator's true masks, as a window's controller plays it.
+inline std::unique_ptr<pipeline::PerceptSource> shellGameSource() {
+  return std::make_unique<pipeline::ScenarioSource>(sim::builtinScenario("shell-game"),
+                                                    std::nullopt, sim::OracleSegmenter::Params{});
+}
+
 /// The shipped shell game at the first frame where the hidden block is tracked and believed
 /// under a cup: oracle perception with frame views, the shipped default matcher, the shipped
 /// DDC model.
