@@ -115,6 +115,8 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/scenario_source.cpp
   anchorlab/pipeline/perceiving_source.cpp
   anchorlab/pipeline/anchor_json.cpp
+  anchorlab/pipeline/snapshot_json.cpp
+  anchorlab/pipeline/annotation_protocol.cpp
   anchorlab/pipeline/annotation_session.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/pipeline/hidden_object_log.cpp

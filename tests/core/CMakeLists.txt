@@ -16,6 +16,7 @@ add_executable(anchorlab_core_tests
   pipeline/run_report_test.cpp
   pipeline/matcher_choice_test.cpp
   pipeline/annotation_session_test.cpp
+  pipeline/annotation_protocol_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp

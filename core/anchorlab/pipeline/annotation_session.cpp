@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <anchorlab/pipeline/annotation_session.hpp>
 
@@ -8,6 +9,23 @@ namespace anchorlab::pipeline {
 
 AnnotationSession::AnnotationSession(learning::LabelStore store, Params params)
     : store_(std::move(store)), params_(std::move(params)) {}
+
+AnnotationSession::AnnotationSession(Params params) : params_(std::move(params)) {}
+
+const learning::Decision* AnnotationSession::newestLabels() const {
+  return done_.empty() ? nullptr : &done_.back().labels;
+}
+
+const learning::LabelStore& AnnotationSession::store() const {
+  if (!store_) {
+    throw std::logic_error("this annotation session has no label store");
+  }
+  return *store_;
+}
+
+learning::LabelStore& AnnotationSession::store() {
+  return const_cast<learning::LabelStore&>(std::as_const(*this).store());
+}
 
 void AnnotationSession::beforeFrame(const anchoring::AnchoringSystem& system) {
   next_before_ = system;
@@ -85,8 +103,8 @@ std::shared_ptr<const Snapshot> AnnotationSession::decide(
                                       chosen && candidate.anchor_id == *chosen ? 1 : 0});
   }
   // No anchor to compare with (the first object of a run) is an acquire without labels.
-  if (!made.labels.candidates.empty()) {
-    made.decision_id = store_.addDecision(made.labels);
+  if (!made.labels.candidates.empty() && store_) {
+    made.decision_id = store_->addDecision(made.labels);
   }
   done_.push_back(std::move(made));
   undone_.clear();
@@ -99,8 +117,8 @@ AnnotationSession::Change AnnotationSession::undo(anchoring::AnchoringSystem& sy
     return change;
   }
   Made made = done_.back();
-  if (made.decision_id != 0) {
-    store_.removeDecision(made.decision_id);
+  if (made.decision_id != 0 && store_) {
+    store_->removeDecision(made.decision_id);
   }
   done_.pop_back();
   undone_.push_back(made);
@@ -117,7 +135,8 @@ AnnotationSession::Change AnnotationSession::redo(anchoring::AnchoringSystem& sy
     return change;
   }
   Made made = undone_.back();
-  made.decision_id = made.labels.candidates.empty() ? 0 : store_.addDecision(made.labels);
+  made.decision_id =
+      made.labels.candidates.empty() || !store_ ? 0 : store_->addDecision(made.labels);
   undone_.pop_back();
   done_.push_back(made);
   change.done = true;

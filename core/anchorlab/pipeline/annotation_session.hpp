@@ -46,6 +46,9 @@ class AnnotationSession {
   };
 
   AnnotationSession(learning::LabelStore store, Params params);
+  /// A session without a store: the labels of each decision are only kept (newestLabels()),
+  /// for a node whose labels are stored where the person annotating runs (monitor mode).
+  explicit AnnotationSession(Params params);
 
   /// Keeps `system` as it is before its next frame. Call before every frame.
   void beforeFrame(const anchoring::AnchoringSystem& system);
@@ -88,9 +91,14 @@ class AnnotationSession {
   bool canRedo() const { return !undone_.empty(); }
 
   Counts counts() const;
-  const learning::LabelStore& store() const { return store_; }
-  /// For CSV import, export and merging; the session's own decisions are unaffected.
-  learning::LabelStore& store() { return store_; }
+  /// The labels of the newest decision made or redone; null when none is left.
+  const learning::Decision* newestLabels() const;
+  /// Whether the session writes to a label store.
+  bool hasStore() const { return store_.has_value(); }
+  /// For CSV import, export and merging; the session's own decisions are unaffected. Throws
+  /// std::logic_error for a session without a store.
+  const learning::LabelStore& store() const;
+  learning::LabelStore& store();
 
  private:
   struct Made {
@@ -105,7 +113,7 @@ class AnnotationSession {
   /// Puts `system` back before the frame and commits it with the current annotations.
   std::shared_ptr<const Snapshot> recommit(anchoring::AnchoringSystem& system) const;
 
-  learning::LabelStore store_;
+  std::optional<learning::LabelStore> store_;
   Params params_;
   std::optional<anchoring::AnchoringSystem> next_before_;
   std::optional<anchoring::AnchoringSystem> before_;

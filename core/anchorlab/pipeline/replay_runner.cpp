@@ -9,13 +9,15 @@
 namespace anchorlab::pipeline {
 
 ReplayRunner::ReplayRunner(PerceptSource& source, anchoring::AnchoringSystem& system)
-    : source_(source), system_(system) {
+    : source_(&source), system_(system) {
   readAhead();
 }
 
+ReplayRunner::ReplayRunner(anchoring::AnchoringSystem& system) : system_(system) {}
+
 void ReplayRunner::readAhead() {
   PerceptFrame frame;
-  if (source_.next(frame)) {
+  if (source_ && source_->next(frame)) {
     ahead_ = std::move(frame);
   } else {
     ahead_.reset();
@@ -67,7 +69,14 @@ std::shared_ptr<const Snapshot> ReplayRunner::step() {
   if (finished()) {
     throw std::logic_error("replay already finished");
   }
-  last_frame_ = std::move(*ahead_);
+  PerceptFrame frame = std::move(*ahead_);
+  // The next frame is read before this one is processed, so pacing knows its time.
+  readAhead();
+  return process(std::move(frame), source_->frameCount());
+}
+
+std::shared_ptr<const Snapshot> ReplayRunner::process(PerceptFrame next, std::size_t frame_total) {
+  last_frame_ = std::move(next);
   const PerceptFrame& frame = last_frame_;
   auto start = std::chrono::steady_clock::now();
   last_decision_ = system_.process(frame.percepts, frame.time_s);
@@ -80,9 +89,8 @@ std::shared_ptr<const Snapshot> ReplayRunner::step() {
   const double reasoning_ms = msSince(start);
   ++processed_;
   last_time_s_ = frame.time_s;
-  readAhead();
-  auto snapshot = std::make_shared<Snapshot>(
-      makeSnapshot(system_, frame.percepts, decision, source_.frameCount()));
+  auto snapshot =
+      std::make_shared<Snapshot>(makeSnapshot(system_, frame.percepts, decision, frame_total));
   snapshot->reasoner = reasoner_status_;
   snapshot->warnings = std::move(warnings);
   snapshot->events.insert(snapshot->events.end(), track_events.begin(), track_events.end());

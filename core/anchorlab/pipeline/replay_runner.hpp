@@ -22,6 +22,9 @@ class ReplayRunner {
  public:
   /// Both must outlive the runner. Reads the source's first frame.
   ReplayRunner(PerceptSource& source, anchoring::AnchoringSystem& system);
+  /// A runner without a source, for live input (`anchorlab ros`): the owner hands each frame to
+  /// process() as it arrives, so no frame waits for the next one to be read ahead.
+  explicit ReplayRunner(anchoring::AnchoringSystem& system);
 
   /// True once every frame was processed.
   bool finished() const { return !ahead_.has_value(); }
@@ -31,8 +34,9 @@ class ReplayRunner {
   double nextTime() const { return ahead_ ? ahead_->time_s : last_time_s_; }
   /// Processes the next frame and returns its snapshot. Must not be called when finished().
   std::shared_ptr<const Snapshot> step();
+  /// Processes `frame` (the live runner's way in; `frame_total` for the snapshot).
+  std::shared_ptr<const Snapshot> process(PerceptFrame frame, std::size_t frame_total = 0);
 
-  const PerceptSource& source() const { return source_; }
   /// The percepts of the frame the last step() processed, and the system's decision on them
   /// (before the reasoner's track); empty before the first step.
   const PerceptFrame& lastFrame() const { return last_frame_; }
@@ -50,7 +54,8 @@ class ReplayRunner {
   std::vector<anchoring::AnchoringEvent> reason(std::size_t frame, double time_s,
                                                 std::vector<std::string>& warnings);
 
-  PerceptSource& source_;
+  /// Null for a live runner.
+  PerceptSource* source_ = nullptr;
   anchoring::AnchoringSystem& system_;
   std::optional<PerceptFrame> ahead_;
   PerceptFrame last_frame_;

@@ -2,41 +2,12 @@
 #include <sstream>
 
 #include <anchorlab/common/version.hpp>
-#include <anchorlab/pipeline/anchor_json.hpp>
 #include <anchorlab/pipeline/run_report.hpp>
+#include <anchorlab/pipeline/snapshot_json.hpp>
 
 namespace anchorlab::pipeline {
-namespace {
 
 using nlohmann::json;
-
-json similaritiesJson(const anchoring::SimilarityVector& s) {
-  json result = json::object();
-  for (int i = 0; i < anchoring::kFeatureCount; ++i) {
-    result[anchoring::featureName(static_cast<anchoring::Feature>(i))] =
-        s[static_cast<std::size_t>(i)];
-  }
-  return result;
-}
-
-json eventJson(const anchoring::AnchoringEvent& event) {
-  json result = {{"frame", event.frame},
-                 {"time", event.time_s},
-                 {"action", anchoring::anchoringActionName(event.action)},
-                 {"anchor", event.anchor_id},
-                 {"percept", event.percept_id.empty() ? json(nullptr) : json(event.percept_id)},
-                 {"candidate", nullptr},
-                 {"similarities", nullptr},
-                 {"score", nullptr}};
-  if (event.pair) {
-    result["candidate"] = event.pair->anchor_id;
-    result["similarities"] = similaritiesJson(event.pair->similarities);
-    result["score"] = event.pair->score;
-  }
-  return result;
-}
-
-}  // namespace
 
 RunReportBuilder::RunReportBuilder(const PerceptSource& source)
     : input_kind_(source.kind()),
@@ -51,22 +22,12 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
   matcher_ = snapshot.matcher;
   reasoner_ = snapshot.reasoner;
   hidden_.addFrame(snapshot);
-  json truth = json::object();
-  for (const std::string& id : truth_ids_) {
-    truth[id] = nullptr;
-  }
-  json percepts = json::array();
   for (const PerceptOutcome& outcome : snapshot.percepts) {
-    percepts.push_back({{"id", outcome.percept_id},
-                        {"truth_id", outcome.truth_id ? json(*outcome.truth_id) : json(nullptr)},
-                        {"anchor", outcome.anchor_id},
-                        {"action", anchoring::anchoringActionName(outcome.action)}});
     ++summary_.percepts;
     if (!outcome.truth_id) {
       continue;
     }
     const std::string& object = *outcome.truth_id;
-    truth[object] = outcome.anchor_id;
     std::map<std::string, std::size_t>& counts = anchor_counts_of_truth_[object];
     if (outcome.action == anchoring::AnchoringAction::kAcquire && !counts.empty()) {
       ++summary_.spurious_acquisitions;
@@ -85,10 +46,6 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
     last_anchor_of_truth_[object] = outcome.anchor_id;
     ++counts[outcome.anchor_id];
   }
-  json anchors = json::array();
-  for (const AnchorSummary& anchor : snapshot.anchors) {
-    anchors.push_back(anchorSummaryJson(anchor));
-  }
   for (const anchoring::AnchoringEvent& event : snapshot.events) {
     events_.push_back(eventJson(event));
     if (event.action == anchoring::AnchoringAction::kAcquire) {
@@ -99,11 +56,7 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
       ++summary_.tracks;
     }
   }
-  frames_.push_back({{"frame", snapshot.frame},
-                     {"time", snapshot.time_s},
-                     {"percepts", std::move(percepts)},
-                     {"truth", std::move(truth)},
-                     {"anchors", std::move(anchors)}});
+  frames_.push_back(frameJson(snapshot, truth_ids_));
   ++summary_.frames;
   summary_.anchors = snapshot.anchors.size();
   summary_.fragmented_objects = 0;
