@@ -17,7 +17,7 @@ add_executable(anchorlab
 )
 # The ROS inputs (--bag, export) where anchorlab_ros was built; a stand-in that says so otherwise.
 if(TARGET anchorlab_ros)
-  target_sources(anchorlab PRIVATE ros_inputs.cpp)
+  target_sources(anchorlab PRIVATE ros_inputs.cpp ros_node_command.cpp)
   target_link_libraries(anchorlab PRIVATE anchorlab_ros)
 else()
   target_sources(anchorlab PRIVATE ros_inputs_missing.cpp)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       {"train-classifier", anchorlab::app::trainClassifierCommand},
       {"record", anchorlab::app::recordCommand},
       {"export", anchorlab::app::exportCommand},
+      {"ros", anchorlab::app::rosNodeCommand},
       {"eval-perception", anchorlab::app::evalPerceptionCommand},
       {"eval-reasoning", anchorlab::app::evalReasoningCommand}};
   for (const auto& [name, command] : kVerbs) {

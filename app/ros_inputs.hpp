@@ -24,4 +24,8 @@ std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
 /// written as kinect2_bridge would publish it, so `rosbag play` and RViz show it.
 int exportCommand(const QStringList& arguments);
 
+/// `anchorlab ros`: the anchoring system as a ROS node (live topics in; markers, particles and
+/// snapshots out; annotation requests answered).
+int rosNodeCommand(const QStringList& arguments);
+
 }  // namespace anchorlab::app

@@ -37,4 +37,9 @@ int exportCommand(const QStringList& /*arguments*/) {
   return 1;
 }
 
+int rosNodeCommand(const QStringList& /*arguments*/) {
+  std::fprintf(stderr, "anchorlab ros: %s\n", kNoRos);
+  return 1;
+}
+
 }  // namespace anchorlab::app

@@ -26,6 +26,10 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/rosbag_source.cpp
   anchorlab/ros/bag_export.cpp
   anchorlab/ros/ros_topic_source.cpp
+  anchorlab/ros/ros_process.cpp
+  anchorlab/ros/anchor_markers.cpp
+  anchorlab/ros/node_link.cpp
+  anchorlab/ros/monitor_link.cpp
 )
 add_library(anchorlab::ros ALIAS anchorlab_ros)
 target_include_directories(anchorlab_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

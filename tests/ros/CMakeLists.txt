@@ -7,6 +7,7 @@ add_executable(anchorlab_ros_tests
   stamp_synchronizer_test.cpp
   kinect2_messages_test.cpp
   rosbag_test.cpp
+  anchor_markers_test.cpp
 )
 target_link_libraries(anchorlab_ros_tests PRIVATE anchorlab_ros anchorlab_core GTest::gtest_main
                                                   anchorlab_warnings)
@@ -19,3 +20,14 @@ target_link_libraries(anchorlab_ros_live_tests PRIVATE anchorlab_ros anchorlab_c
                                                        GTest::gtest_main anchorlab_warnings)
 add_test(NAME ros_live COMMAND anchorlab_ros_live_tests)
 set_tests_properties(ros_live PROPERTIES LABELS "ros" TIMEOUT 300)
+
+# `anchorlab ros` as a process of its own with this test as its camera and listener, on a real
+# roscore that is killed and restarted half way.
+add_executable(anchorlab_ros_node_tests ros_node_test.cpp)
+target_link_libraries(anchorlab_ros_node_tests PRIVATE anchorlab_ros anchorlab_core
+                                                       GTest::gtest_main anchorlab_warnings)
+target_compile_definitions(anchorlab_ros_node_tests
+                           PRIVATE ANCHORLAB_BINARY="$<TARGET_FILE:anchorlab>")
+add_dependencies(anchorlab_ros_node_tests anchorlab)
+add_test(NAME ros_node COMMAND anchorlab_ros_node_tests)
+set_tests_properties(ros_node PROPERTIES LABELS "ros" TIMEOUT 600)

@@ -7,54 +7,25 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <anchorlab/ros/bag_export.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 
 #include "child_process.hpp"
+#include "ros_master.hpp"
 #include "ros_test_support.hpp"
 
 namespace anchorlab::ros {
 namespace {
 
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t length = sizeof address;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  const int port = ntohs(address.sin_port);
-  ::close(fd);
-  return port;
-}
-
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) {
-      return true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return condition();
-}
+using test::waitFor;
 
 TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("anchorlab-ros-live-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const int port = freePort();
+  const int port = test::useLoopbackMaster(dir);
   const std::string uri = "http://127.0.0.1:" + std::to_string(port);
-  // Before the node starts: ROS reads these once, at ros::init.
-  ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
-  ::setenv("ROS_IP", "127.0.0.1", 1);
-  ::setenv("ROS_HOME", dir.c_str(), 1);
-  ::setenv("ROS_LOG_DIR", dir.c_str(), 1);
 
   // `rosbag play -d 1` waits after advertising, so the source's subscriptions are connected
   // before the first frame goes out (nothing is latched), and `-r 0.25` leaves the 16 MB

@@ -11,22 +11,12 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
+#include <anchorlab/ros/ros_process.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 #include <anchorlab/ros/stamp_synchronizer.hpp>
 
 namespace anchorlab::ros {
 namespace {
-
-/// ros::init once per process; no SIGINT handler of ROS's (the application owns its signals).
-void initRosOnce() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    int argc = 0;
-    ::ros::init(argc, nullptr, "anchorlab",
-                ::ros::init_options::AnonymousName | ::ros::init_options::NoSigintHandler |
-                    ::ros::init_options::NoRosout);
-  });
-}
 
 constexpr std::size_t kKeptFrames = 2;
 
@@ -181,6 +171,26 @@ int RosTopicSource::subscriptions() const {
   return node_->subscriptions;
 }
 
+bool RosTopicSource::waitForFrame(double wait_s) {
+  std::unique_lock<std::mutex> lock(node_->mutex);
+  return node_->arrived.wait_for(lock, std::chrono::duration<double>(wait_s), [this] {
+    return node_->stopped || !node_->ready.empty();
+  }) && !node_->stopped;
+}
+
+void RosTopicSource::dropPending() {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  node_->ready.clear();
+}
+
+std::optional<::ros::Time> RosTopicSource::lastStamp() const {
+  return node_->last_stamp;
+}
+
+const std::string& RosTopicSource::lastFrameId() const {
+  return last_frame_id_;
+}
+
 bool RosTopicSource::next(sensing::RgbdFrame& frame) {
   warnings_.clear();
   while (true) {
@@ -221,6 +231,7 @@ bool RosTopicSource::next(sensing::RgbdFrame& frame) {
                            (stamp - *node_->first_stamp).toSec(),
                            name() + ": stamp " + stampText(stamp));
       node_->last_stamp = stamp;
+      last_frame_id_ = set.points->header.frame_id;
       return true;
     } catch (const InputError& e) {
       warnings_.push_back(std::string(e.what()) + "; frame skipped");

@@ -1,8 +1,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <ros/time.h>
 
 #include <anchorlab/ros/kinect2_topics.hpp>
 #include <anchorlab/sensing/frame_source.hpp>
@@ -12,7 +15,8 @@ namespace anchorlab::ros {
 /// Live frames from kinect2_bridge's topics (Kinect2Topics) on the ROS master of
 /// ROS_MASTER_URI: the four messages of a stamp make a frame (StampSynchronizer); stream time is
 /// the stamp relative to the first frame's. The node ("anchorlab", anonymous) starts with the
-/// first source of the process. Callbacks run on a thread of the source's own.
+/// first source of the process. Callbacks run on a thread of the source's own, which serves the
+/// process's global callback queue: other subscriptions of the process are served there too.
 ///
 /// Without a master it waits for one, and when the master restarts it subscribes again: a
 /// watchdog checks the master twice a second. While nothing comes, status() says what it waits
@@ -40,7 +44,15 @@ class RosTopicSource : public sensing::FrameSource {
   /// What the source is waiting for, or "receiving"; thread-safe.
   std::string status() const;
   /// Times it (re)subscribed: 1 after the first master, +1 per master restart; thread-safe.
+  /// Whoever publishes or subscribes beside the source advertises again when this changes.
   int subscriptions() const;
+  /// Waits up to `wait_s` for a complete frame; true when next() has one at once.
+  bool waitForFrame(double wait_s);
+  /// Forgets the frames received and not yet taken (while a monitor froze the node).
+  void dropPending();
+  /// Stamp and frame id of the frame the last next() returned (the next() thread only).
+  std::optional<::ros::Time> lastStamp() const;
+  const std::string& lastFrameId() const;
 
  private:
   struct Node;
@@ -49,6 +61,7 @@ class RosTopicSource : public sensing::FrameSource {
   double timeout_s_ = 0.0;
   std::unique_ptr<Node> node_;
   std::vector<std::string> warnings_;
+  std::string last_frame_id_;
 };
 
 }  // namespace anchorlab::ros

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <std_msgs/Header.h>
+#include <std_msgs/String.h>
+
+#include <anchorlab/pipeline/annotation_protocol.hpp>
+#include <anchorlab/pipeline/snapshot.hpp>
+#include <anchorlab/ros/anchorlab_topics.hpp>
+
+namespace anchorlab::ros {
+
+/// The `anchorlab ros` node's side of its topics: publishes each snapshot as markers, particles
+/// and a JSON document, and receives annotation requests, which the node's loop takes between
+/// frames and answers with reply(). Callbacks need a spinner on the global queue (a
+/// RosTopicSource has one). Publishing is from the node's loop only.
+class NodeLink {
+ public:
+  /// Advertises at once (initRosOnce first).
+  explicit NodeLink(AnchorlabTopics topics);
+
+  /// Advertises and subscribes again: after a master restart the new master knows nothing of
+  /// the old registrations.
+  void advertise();
+  /// The snapshot on all three topics; the JSON document also gets `header`'s stamp
+  /// ({"sec", "nsec"}) and frame id, which is how a monitor pairs it with images and particles.
+  void publish(const pipeline::Snapshot& snapshot, const std_msgs::Header& header);
+  /// Requests received since the last call, oldest first.
+  std::vector<pipeline::AnnotationRequest> takeRequests();
+  void reply(const pipeline::AnnotationReply& reply);
+  /// Requests that did not parse, one line each, since the last call.
+  std::vector<std::string> takeWarnings();
+  /// Subscribers of the markers, snapshot topics (for status lines and tests).
+  std::uint32_t snapshotSubscribers() const { return snapshot_.getNumSubscribers(); }
+
+ private:
+  void onRequest(const std_msgs::String::ConstPtr& message);
+
+  AnchorlabTopics topics_;
+  std::unique_ptr<::ros::NodeHandle> handle_;
+  ::ros::Publisher markers_;
+  ::ros::Publisher particles_;
+  ::ros::Publisher snapshot_;
+  ::ros::Publisher reply_;
+  ::ros::Subscriber requests_;
+  std::mutex mutex_;
+  std::deque<pipeline::AnnotationRequest> pending_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace anchorlab::ros

@@ -1,0 +1,114 @@
+// `anchorlab ros` as a separate process against a real roscore on a free loopback port: this
+// test is the camera (the simulated shell game in kinect2_bridge layout) and listens to what the
+// node publishes; then the master is killed and restarted, and the node goes on.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <anchorlab/ros/ros_process.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/scenario_frame_source.hpp>
+
+#include "child_process.hpp"
+#include "node_test_support.hpp"
+#include "ros_master.hpp"
+
+namespace anchorlab::ros {
+namespace {
+
+using test::waitFor;
+
+/// Publishes the frame and waits for the node's snapshot of it, so no frame is dropped.
+void playAndWait(test::CameraPublisher& camera, const test::NodeListener& listener,
+                 const sensing::RgbdFrame& frame, const ::ros::Time& stamp) {
+  camera.publish(frame, stamp);
+  ASSERT_TRUE(
+      waitFor([&] { return listener.hasSnapshot(stamp) && listener.hasMarkers(stamp); }, 60))
+      << "no snapshot for stamp " << stamp << " at " << frame.time_s << " s";
+}
+
+TEST(AnchorlabNode, MarkersNameTheShellGameAnchorsAndTheNodeOutlivesAMasterRestart) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("anchorlab-ros-node-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int port = test::useLoopbackMaster(dir);
+  const std::string log = (dir / "ros.log").string();
+  auto roscore = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
+  initRosOnce();
+  ASSERT_TRUE(waitFor([] { return ::ros::master::check(); }, 30)) << "roscore did not start";
+  test::ChildProcess node({ANCHORLAB_BINARY, "ros", "--particles", "200"},
+                          (dir / "node.log").string());
+  ::ros::AsyncSpinner spinner(1);
+  spinner.start();
+  test::CameraPublisher camera;
+  test::NodeListener listener;
+  ASSERT_TRUE(waitFor([&] { return camera.connected() && listener.connected(); }, 60))
+      << "the node did not subscribe and advertise; see " << dir / "node.log";
+
+  // The shell game to 3.2 s at 15 Hz (every second frame of 30): the cups and the block are
+  // seen, then the block goes under cup-b at 2.5 s and the reasoner tracks it.
+  sim::ScenarioFrameSource frames(sim::resolveScenario("shell-game"), std::nullopt);
+  sensing::RgbdFrame frame;
+  ::ros::Time stamp;
+  std::size_t index = 0;
+  while (frames.next(frame) && frame.time_s <= 3.2) {
+    if (index++ % 2 == 0) {
+      stamp = ::ros::Time(1700000000.0 + frame.time_s);
+      playAndWait(camera, listener, frame, stamp);
+      if (HasFatalFailure()) {
+        return;
+      }
+    }
+  }
+  const std::set<std::string> ids = test::shownIds(*listener.markers(stamp));
+  for (const char* cup : {"cup-1", "cup-2", "cup-3"}) {
+    EXPECT_EQ(ids.count(cup), 1u) << cup;
+  }
+  EXPECT_EQ(ids.count("block-1 (tracked)"), 1u) << "the block under the cup is tracked";
+  const nlohmann::json last = listener.snapshot(stamp);
+  EXPECT_EQ(last.at("frame_id"), "kinect2_rgb_optical_frame");
+  bool block_tracked = false;
+  for (const nlohmann::json& anchor : last.at("anchors")) {
+    if (anchor.at("id") == "block-1") {
+      block_tracked = anchor.at("state") == "tracked" && anchor.at("belief").at("particles") > 0;
+    }
+  }
+  EXPECT_TRUE(block_tracked) << last.at("anchors").dump();
+  std::size_t particle_points = 0;
+  for (const visualization_msgs::Marker& m : listener.markers(stamp)->markers) {
+    particle_points += m.ns == "particles" ? m.points.size() : 0;
+  }
+  EXPECT_GT(particle_points, 0u);
+  const std::size_t frame_before = last.at("frame").get<std::size_t>();
+
+  // The master goes away and comes back: the node advertises and subscribes again and goes on
+  // with the same anchors.
+  roscore.reset();
+  ASSERT_TRUE(waitFor([] { return !::ros::master::check(); }, 10));
+  roscore = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
+  ASSERT_TRUE(waitFor([] { return ::ros::master::check(); }, 30));
+  camera.advertise();
+  listener.subscribe();
+  ASSERT_TRUE(waitFor([&] { return camera.connected() && listener.connected(); }, 60))
+      << "the node did not come back; see " << dir / "node.log";
+  for (int i = 0; i < 4 && frames.next(frame); ++i) {
+    frames.next(frame);
+    stamp = ::ros::Time(1700000000.0 + frame.time_s);
+    playAndWait(camera, listener, frame, stamp);
+    if (HasFatalFailure()) {
+      return;
+    }
+  }
+  const nlohmann::json after = listener.snapshot(stamp);
+  EXPECT_GT(after.at("frame").get<std::size_t>(), frame_before);
+  EXPECT_EQ(test::shownIds(*listener.markers(stamp)).count("cup-1"), 1u);
+  spinner.stop();
+  node.stop();
+  roscore.reset();
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace anchorlab::ros
