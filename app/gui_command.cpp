@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include <QApplication>
@@ -18,6 +19,7 @@
 
 #include "app_options.hpp"
 #include "reasoning_inputs.hpp"
+#include "ros_inputs.hpp"
 
 namespace anchorlab::app {
 
@@ -71,6 +73,12 @@ void configureParser(QCommandLineParser& parser) {
                     "GOAL"});
   parser.addOption(
       {"after", "Stream time of the --screenshot, seconds (default: the last frame).", "SECONDS"});
+  parser.addOption({"monitor",
+                    "Monitor mode: show a remote `anchorlab ros` node's snapshots, images and "
+                    "particles live from the ROS master of ROS_MASTER_URI, and annotate against "
+                    "it (labels are stored here, --labels)."});
+  parser.addOption({"namespace", "With --monitor: the node's namespace (default /anchorlab).", "NS",
+                    "/anchorlab"});
 }
 
 /// The sources File ▸ Open makes, with the configuration, perception and seed of the command
@@ -147,14 +155,21 @@ int guiCommand(int argc, char** argv) {
                  qPrintable(parser.positionalArguments().first()));
     return 2;
   }
-  if (parser.isSet("ros")) {
+  if (parser.isSet("ros") && !parser.isSet("monitor")) {
     // The worker would block on the topics between frames, and pause / restart with it.
     std::fprintf(stderr,
                  "anchorlab: the window does not play live topics yet; use anchorlab run --ros\n");
     return 2;
   }
   try {
-    CommonInputs inputs = loadCommonInputs(parser);
+    const bool monitor = parser.isSet("monitor");
+    CommonInputs inputs;
+    if (monitor) {
+      // The node has the input, the matcher and the reasoner; the window only its settings.
+      inputs.params = config::readStageParams(configFrom(parser));
+    } else {
+      inputs = loadCommonInputs(parser);
+    }
     double speed = inputs.params.replay.speed;
     if (parser.isSet("speed")) {
       bool ok = false;
@@ -167,12 +182,14 @@ int guiCommand(int argc, char** argv) {
     ui::registerSnapshotMetaType();
     // Loaded once here, so a broken model is one message before any window opens; each run
     // then gets its own on the worker thread.
-    const bool reasoning = reasonerFrom(parser, inputs.params.reasoning) != nullptr;
-    ui::ReplayController controller(std::move(inputs.source), inputs.params.anchoring,
-                                    inputs.matcher, speed);
+    const bool reasoning = !monitor && reasonerFrom(parser, inputs.params.reasoning) != nullptr;
+    const std::unique_ptr<ui::ReplayController> controller =
+        monitor ? std::make_unique<ui::ReplayController>(monitorLink(parser))
+                : std::make_unique<ui::ReplayController>(
+                      std::move(inputs.source), inputs.params.anchoring, inputs.matcher, speed);
     if (reasoning) {
       const config::ReasoningParams reasoning_params = inputs.params.reasoning;
-      controller.setReasonerFactory(
+      controller->setReasonerFactory(
           [&parser, reasoning_params] { return reasonerFrom(parser, reasoning_params); });
     }
     double screenshot_after_s = std::numeric_limits<double>::infinity();
@@ -188,7 +205,7 @@ int guiCommand(int argc, char** argv) {
       std::fprintf(stderr, "anchorlab: --export-anchors goes with --screenshot\n");
       return 2;
     }
-    ui::MainWindow window(&controller);
+    ui::MainWindow window(controller.get());
     window.setTrainingParams(inputs.params.training);
     window.setSourceFactory(
         sourceFactory(inputs.params, perceptionChoice(parser), inputs.seed, &parser),
@@ -231,11 +248,11 @@ int guiCommand(int argc, char** argv) {
     }
     if (parser.isSet("exit-at-end")) {
       // Queued, so the window takes in the last snapshot before the event loop ends.
-      QObject::connect(&controller, &ui::ReplayController::finished, &application,
+      QObject::connect(controller.get(), &ui::ReplayController::finished, &application,
                        &QCoreApplication::quit, Qt::QueuedConnection);
     }
     window.show();
-    controller.play();
+    controller->play();
     const int loop_code = application.exec();
     return exit_code != 0 ? exit_code : loop_code;
   } catch (const std::exception& e) {

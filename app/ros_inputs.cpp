@@ -8,6 +8,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/monitor_link.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
@@ -60,6 +61,15 @@ std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
                                                   const QCommandLineParser& parser) {
   return std::make_unique<ros::RosbagSource>(path, topicsFrom(parser, "qhd"));
+}
+
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser) {
+  ros::AnchorlabTopics node;
+  node.ns = parser.value("namespace").toStdString();
+  if (node.ns.empty() || node.ns.front() != '/') {
+    throw InputError("--namespace: expected a name starting with '/', got '" + node.ns + "'");
+  }
+  return std::make_unique<ros::MonitorLink>(node, topicsFrom(parser, "qhd"));
 }
 
 int exportCommand(const QStringList& arguments) {

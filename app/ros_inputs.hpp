@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
+#include <anchorlab/pipeline/remote_anchoring.hpp>
 #include <anchorlab/sensing/frame_source.hpp>
 
 namespace anchorlab::app {
@@ -27,5 +28,9 @@ int exportCommand(const QStringList& arguments);
 /// `anchorlab ros`: the anchoring system as a ROS node (live topics in; markers, particles and
 /// snapshots out; annotation requests answered).
 int rosNodeCommand(const QStringList& arguments);
+
+/// The window's monitor mode: the `anchorlab ros` node of --namespace and the camera topics of
+/// --kinect2-base / --resolution on ROS_MASTER_URI. Throws InputError in a build without ROS.
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser);
 
 }  // namespace anchorlab::app

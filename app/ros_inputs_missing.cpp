@@ -37,6 +37,10 @@ int exportCommand(const QStringList& /*arguments*/) {
   return 1;
 }
 
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& /*parser*/) {
+  throw InputError(std::string("--monitor: ") + kNoRos);
+}
+
 int rosNodeCommand(const QStringList& /*arguments*/) {
   std::fprintf(stderr, "anchorlab ros: %s\n", kNoRos);
   return 1;

@@ -31,3 +31,14 @@ target_compile_definitions(anchorlab_ros_node_tests
 add_dependencies(anchorlab_ros_node_tests anchorlab)
 add_test(NAME ros_node COMMAND anchorlab_ros_node_tests)
 set_tests_properties(ros_node PROPERTIES LABELS "ros" TIMEOUT 600)
+
+# Monitor mode: the window (offscreen) and `anchorlab ros` as two processes on one roscore.
+add_executable(anchorlab_ros_monitor_tests monitor_test.cpp ${PROJECT_SOURCE_DIR}/tests/ui/ui_test_main.cpp)
+target_link_libraries(anchorlab_ros_monitor_tests PRIVATE anchorlab_ros anchorlab_ui anchorlab_core
+                                                          GTest::gtest Qt5::Test anchorlab_warnings)
+target_compile_definitions(anchorlab_ros_monitor_tests
+                           PRIVATE ANCHORLAB_BINARY="$<TARGET_FILE:anchorlab>")
+add_dependencies(anchorlab_ros_monitor_tests anchorlab)
+add_test(NAME ros_monitor COMMAND anchorlab_ros_monitor_tests)
+set_tests_properties(ros_monitor PROPERTIES LABELS "ros" TIMEOUT 600
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1")

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,6 +39,11 @@ class CameraPublisher {
   bool connected() const {
     return points_.getNumSubscribers() > 0 && color_.getNumSubscribers() > 0 &&
            depth_.getNumSubscribers() > 0 && info_.getNumSubscribers() > 0;
+  }
+  /// The fewest subscribers of any of the four topics.
+  std::uint32_t subscribers() const {
+    return std::min({points_.getNumSubscribers(), color_.getNumSubscribers(),
+                     depth_.getNumSubscribers(), info_.getNumSubscribers()});
   }
   void publish(const sensing::RgbdFrame& frame, const ::ros::Time& stamp) {
     const Kinect2Messages m = toMessages(frame, stamp, "kinect2_rgb_optical_frame");

@@ -1,6 +1,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <anchorlab/ui/monitor_worker.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
 #include <anchorlab/ui/replay_worker.hpp>
 
@@ -22,45 +23,65 @@ ReplayController::ReplayController(std::unique_ptr<pipeline::PerceptSource> sour
   }
   registerSnapshotMetaType();
   matcher_description_ = matcher->description();
-  worker_ = new ReplayWorker(std::move(source), std::move(params), std::move(matcher), speed);
+  startWorker(new ReplayWorker(std::move(source), std::move(params), std::move(matcher), speed));
+}
+
+ReplayController::ReplayController(std::unique_ptr<pipeline::RemoteAnchoring> remote,
+                                   QObject* parent)
+    : QObject(parent), speed_(1.0) {
+  if (!remote) {
+    throw std::invalid_argument("ReplayController: remote must not be null");
+  }
+  registerSnapshotMetaType();
+  source_name_ = remote->name();
+  matcher_description_ = "the node's";
+  remote_ = true;
+  // A live system plays from the start.
+  playing_ = true;
+  startWorker(new MonitorWorker(std::move(remote)));
+}
+
+void ReplayController::startWorker(WorkerBase* worker) {
+  worker_ = worker;
   worker_->moveToThread(&thread_);
   // QThread deletes objects whose deleteLater() came in as it finishes, on that thread.
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
 
   // Receivers are `this`, so these are queued onto the controller's thread.
-  connect(worker_, &ReplayWorker::snapshotMade, this, [this](quint64 generation, SnapshotPtr s) {
+  connect(worker_, &WorkerBase::snapshotMade, this, [this](quint64 generation, SnapshotPtr s) {
     if (generation == generation_) {
       emit snapshotReady(std::move(s));
     }
   });
-  connect(worker_, &ReplayWorker::finishedRun, this, [this](quint64 generation) {
+  connect(worker_, &WorkerBase::finishedRun, this, [this](quint64 generation) {
     if (generation == generation_) {
       emit finished();
     }
   });
-  connect(worker_, &ReplayWorker::failedWith, this, [this](quint64 generation, QString message) {
+  connect(worker_, &WorkerBase::failedWith, this, [this](quint64 generation, QString message) {
     if (generation == generation_) {
       emit failed(message);
     }
   });
-  connect(worker_, &ReplayWorker::playingChanged, this, &ReplayController::onWorkerPlayingChanged);
-  connect(worker_, &ReplayWorker::queryAnswered, this, &ReplayController::queryAnswered);
-  connect(worker_, &ReplayWorker::matcherChanged, this, [this](const QString& description) {
+  connect(worker_, &WorkerBase::playingChanged, this, &ReplayController::onWorkerPlayingChanged);
+  connect(worker_, &WorkerBase::queryAnswered, this, &ReplayController::queryAnswered);
+  connect(worker_, &WorkerBase::matcherChanged, this, [this](const QString& description) {
     matcher_description_ = description.toStdString();
     emit matcherChanged(description);
   });
-  connect(worker_, &ReplayWorker::labelStoreOpened, this, &ReplayController::labelStoreOpened);
-  connect(worker_, &ReplayWorker::annotationFailed, this, &ReplayController::annotationFailed);
-  connect(worker_, &ReplayWorker::candidatesReady, this, &ReplayController::candidatesReady);
-  connect(worker_, &ReplayWorker::labelStoreMessage, this, &ReplayController::labelStoreMessage);
-  connect(worker_, &ReplayWorker::annotationCountsChanged, this,
+  connect(worker_, &WorkerBase::labelStoreOpened, this, &ReplayController::labelStoreOpened);
+  connect(worker_, &WorkerBase::annotationFailed, this, &ReplayController::annotationFailed);
+  connect(worker_, &WorkerBase::candidatesReady, this, &ReplayController::candidatesReady);
+  connect(worker_, &WorkerBase::labelStoreMessage, this, &ReplayController::labelStoreMessage);
+  connect(worker_, &WorkerBase::annotationCountsChanged, this,
           &ReplayController::annotationCountsChanged);
-  connect(worker_, &ReplayWorker::frameAnnotated, this, [this](quint64 generation, SnapshotPtr s) {
+  connect(worker_, &WorkerBase::frameAnnotated, this, [this](quint64 generation, SnapshotPtr s) {
     if (generation == generation_) {
       emit frameAnnotated(std::move(s));
     }
   });
-  connect(worker_, &ReplayWorker::stoppedAtUncertain, this,
+  connect(worker_, &WorkerBase::statusChanged, this, &ReplayController::sourceStatus);
+  connect(worker_, &WorkerBase::stoppedAtUncertain, this,
           [this](quint64 generation, qulonglong frame, const QString& percept_id) {
             if (generation == generation_) {
               emit stoppedAtUncertain(frame, percept_id);

@@ -14,11 +14,12 @@
 #include <anchorlab/anchoring/matcher.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
 #include <anchorlab/pipeline/reasoner.hpp>
+#include <anchorlab/pipeline/remote_anchoring.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
 
 namespace anchorlab::ui {
 
-class ReplayWorker;
+class WorkerBase;
 
 /// Plays a percept source (a percept file, a simulated scenario) through an anchoring system on a
 /// worker thread and reports one immutable snapshot per frame (DESIGN.md §2 "Threading").
@@ -41,6 +42,12 @@ class ReplayController : public QObject {
                    anchoring::AnchoringSystem::Params params,
                    std::shared_ptr<const anchoring::Matcher> matcher, double speed,
                    QObject* parent = nullptr);
+  /// Monitor mode: shows the snapshots of an anchoring system in another process (`remote`, not
+  /// null) and annotates against it; labels are stored in this process. Pause freezes the
+  /// remote system and play resumes it; restart, sources, matchers and queries are refused
+  /// (annotationFailed / queryAnswered say so). Starts playing.
+  explicit ReplayController(std::unique_ptr<pipeline::RemoteAnchoring> remote,
+                            QObject* parent = nullptr);
   /// Stops the worker thread (waits at most for the frame in progress) and frees the worker.
   ~ReplayController() override;
 
@@ -103,6 +110,8 @@ class ReplayController : public QObject {
   const std::string& sourceName() const { return source_name_; }
   /// Matcher::description() of the matcher in use.
   const std::string& matcherDescription() const { return matcher_description_; }
+  /// Whether this is monitor mode (the system runs in another process).
+  bool isRemote() const { return remote_; }
 
  public slots:
   /// Plays from the current frame until the end or pause(). Does nothing at the end.
@@ -147,16 +156,21 @@ class ReplayController : public QObject {
   /// The answers of the standing query, each "0.910  under(block-1,cup-2)", most probable
   /// first; or `error` (the goal does not parse, no reasoner).
   void queryAnswered(QString goal, QStringList answers, QString error);
+  /// Monitor mode: what the remote source waits for, or "receiving".
+  void sourceStatus(QString status);
 
  private:
   void onWorkerPlayingChanged(bool playing);
+  /// Moves `worker` to the worker thread, connects its reports and starts the thread.
+  void startWorker(WorkerBase* worker);
 
   QThread thread_;
   /// Lives on thread_; deleted there when the thread finishes.
-  ReplayWorker* worker_ = nullptr;
+  WorkerBase* worker_ = nullptr;
   /// Bumped by restart(); reports tagged with an older generation are stale.
   quint64 generation_ = 0;
   bool playing_ = false;
+  bool remote_ = false;
   double speed_ = 1.0;
   std::size_t frame_count_ = 0;
   std::string matcher_description_;

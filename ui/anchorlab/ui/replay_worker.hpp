@@ -17,64 +17,45 @@
 #include <anchorlab/pipeline/reasoner.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/ui/snapshot_types.hpp>
+#include <anchorlab/ui/worker_base.hpp>
 
 namespace anchorlab::ui {
 
-/// The half of ReplayController that lives on the worker thread: it owns the source, the
-/// anchoring system, the replay runner, the reasoner and the annotation session. Only ever
-/// touched from that thread (after construction), so it needs no locks; it reports through
-/// signals that the controller receives queued. Internal to anchorlab_ui.
-class ReplayWorker : public QObject {
+/// The worker that runs the anchoring system: it owns the source, the anchoring system, the
+/// replay runner, the reasoner and the annotation session. Only ever touched from the worker
+/// thread (after construction), so it needs no locks. Internal to anchorlab_ui.
+class ReplayWorker : public WorkerBase {
   Q_OBJECT
 
  public:
-  using ReasonerFactory = std::function<std::shared_ptr<pipeline::Reasoner>()>;
-
   ReplayWorker(std::unique_ptr<pipeline::PerceptSource> source,
                anchoring::AnchoringSystem::Params params,
                std::shared_ptr<const anchoring::Matcher> matcher, double speed);
   ~ReplayWorker() override;
 
-  void play();
-  void pause();
-  void step();
-  void restart(quint64 generation);
+  void play() override;
+  void pause() override;
+  void step() override;
+  void restart(quint64 generation) override;
   void replaceSource(std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> source,
-                     quint64 generation);
-  void setReasonerFactory(ReasonerFactory factory);
-  void setQuery(const QString& goal);
-  void setSpeed(double speed);
+                     quint64 generation) override;
+  void setReasonerFactory(ReasonerFactory factory) override;
+  void setQuery(const QString& goal) override;
+  void setSpeed(double speed) override;
   /// The matcher of the next frame, and of every run after a restart.
-  void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher);
+  void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) override;
 
   /// Annotation (ReplayController's documentation says what each does).
-  void openLabelStore(const QString& path, const pipeline::AnnotationSession::Params& params);
+  void openLabelStore(const QString& path,
+                      const pipeline::AnnotationSession::Params& params) override;
   void requestCandidates(std::size_t frame, const QString& percept_id, int count,
-                         double window_k_s);
+                         double window_k_s) override;
   void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
-                const std::optional<std::string>& chosen, double k_s);
-  void undoAnnotation();
-  void redoAnnotation();
-  void setStopAtUncertain(bool on, double margin);
-  /// Runs `task` on the open label store; its result (or the error) comes as
-  /// labelStoreMessage.
-  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task);
-
- signals:
-  void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
-  void finishedRun(quint64 generation);
-  void failedWith(quint64 generation, QString message);
-  void queryAnswered(QString goal, QStringList answers, QString error);
-  void playingChanged(bool playing);
-  void matcherChanged(QString description);
-  void labelStoreOpened(QString path);
-  void annotationFailed(QString message);
-  void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
-  void frameAnnotated(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
-  void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
-                               bool can_redo);
-  void stoppedAtUncertain(quint64 generation, qulonglong frame, QString percept_id);
-  void labelStoreMessage(QString message, bool error);
+                const std::optional<std::string>& chosen, double k_s) override;
+  void undoAnnotation() override;
+  void redoAnnotation() override;
+  void setStopAtUncertain(bool on, double margin) override;
+  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) override;
 
  private:
   void resetSystem();

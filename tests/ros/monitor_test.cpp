@@ -1,0 +1,162 @@
+// Monitor mode across two processes on one real roscore: `anchorlab ros` runs as a child process;
+// this test is the camera (the shell game in kinect2_bridge layout) and the window in monitor
+// mode. The window shows the node's snapshots with the camera's images and the node's particles,
+// and annotation through its widgets is decided by the node and stored here.
+#include <filesystem>
+
+#include <QAction>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+#include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/ros/monitor_link.hpp>
+#include <anchorlab/ros/ros_process.hpp>
+#include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/scenario_frame_source.hpp>
+#include <anchorlab/ui/annotation_panel.hpp>
+#include <anchorlab/ui/camera_view.hpp>
+#include <anchorlab/ui/main_window.hpp>
+#include <anchorlab/ui/replay_controller.hpp>
+
+#include "child_process.hpp"
+#include "node_test_support.hpp"
+#include "ros_master.hpp"
+
+namespace anchorlab::ros {
+namespace {
+
+constexpr int kFrameTimeoutMs = 60000;
+
+TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("anchorlab-ros-monitor-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int port = test::useLoopbackMaster(dir);
+  test::ChildProcess roscore({"roscore", "-p", std::to_string(port)}, (dir / "ros.log").string());
+  initRosOnce();
+  ASSERT_TRUE(test::waitFor([] { return ::ros::master::check(); }, 30)) << "no roscore";
+  test::ChildProcess node({ANCHORLAB_BINARY, "ros", "--particles", "100"},
+                          (dir / "node.log").string());
+
+  // The window in monitor mode, with a label store of this process.
+  ui::ReplayController controller(
+      std::make_unique<MonitorLink>(AnchorlabTopics{}, Kinect2Topics{}));
+  ui::MainWindow window(&controller);
+  window.show();
+  QTemporaryDir labels_dir;
+  const QString store_path = labels_dir.filePath(QStringLiteral("labels.sqlite"));
+  QSignalSpy opened(&controller, &ui::ReplayController::labelStoreOpened);
+  window.openLabelStore(store_path, QStringLiteral("ada"));
+  ASSERT_TRUE(opened.wait(10000));
+
+  // Both the node and the window listen to the camera before it plays.
+  test::CameraPublisher camera;
+  ASSERT_TRUE(test::waitFor([&] { return camera.subscribers() >= 2; }, 60))
+      << "see " << dir / "node.log";
+  QTest::qWait(1000);  // the window's subscriptions to the node connect meanwhile
+
+  sim::ScenarioFrameSource frames(sim::resolveScenario("shell-game"), std::nullopt);
+  sensing::RgbdFrame frame;
+  std::size_t index = 0;
+  const auto playUntil = [&](double until_s) {
+    while (frames.next(frame) && frame.time_s <= until_s) {
+      if (index++ % 2 != 0) {
+        continue;
+      }
+      camera.publish(frame, ::ros::Time(1700000000.0 + frame.time_s));
+      ASSERT_TRUE(QTest::qWaitFor(
+          [&] {
+            return window.latestSnapshot() &&
+                   window.latestSnapshot()->time_s >= frame.time_s - 1e-6;
+          },
+          kFrameTimeoutMs))
+          << "the window did not show the frame at " << frame.time_s << " s";
+    }
+  };
+  playUntil(3.2);
+  if (HasFatalFailure()) {
+    return;
+  }
+  // The node's snapshot, the camera's images of its stamp and the node's particles.
+  const ui::SnapshotPtr live = window.latestSnapshot();
+  ASSERT_TRUE(live->view);
+  EXPECT_EQ(live->view->bgr.cols, 960);
+  EXPECT_FALSE(live->view->cloud_points.empty());
+  EXPECT_EQ(live->view->outlines.size(), live->percepts.size());
+  bool block_particles = false;
+  for (const pipeline::AnchorSummary& anchor : live->anchors) {
+    if (anchor.id == "block-1") {
+      block_particles = anchor.belief && !anchor.belief->particles.empty();
+    }
+  }
+  EXPECT_TRUE(block_particles) << "the tracked block's particles came from /anchorlab/particles";
+
+  // Freeze: the node holds its newest frame for annotation.
+  window.findChild<QAction*>(QStringLiteral("freeze_action"))->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !controller.isPlaying(); }, 10000));
+  QTest::qWait(3 * ui::MainWindow::kRenderIntervalMs);
+  const ui::SnapshotPtr frozen = window.latestSnapshot();
+  std::size_t percept = 0;
+  while (percept < frozen->percepts.size() &&
+         frozen->percepts[percept].action != anchoring::AnchoringAction::kReacquire) {
+    ++percept;
+  }
+  ASSERT_LT(percept, frozen->percepts.size());
+  const pipeline::PerceptOutline& outline = frozen->view->outlines.at(percept);
+  ui::CameraView& view = *window.cameraView();
+  const QPoint at = view.imageToWidget(QPointF((outline.box.x + outline.box.br().x) / 2.0,
+                                               (outline.box.y + outline.box.br().y) / 2.0))
+                        .toPoint();
+  ASSERT_EQ(view.perceptAt(at).toStdString(), outline.percept_id);
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, at);
+  auto& table = *window.annotationPanel()->findChild<QTableWidget*>("candidate_table");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return table.rowCount() > 1; }, 20000))
+      << "the node's candidates did not come";
+  const ui::CandidateList shown = window.annotationPanel()->candidates();
+  const std::string chosen = shown[1].anchor_id;
+  QSignalSpy annotated(&controller, &ui::ReplayController::frameAnnotated);
+  QTest::mouseClick(table.viewport(), Qt::LeftButton, Qt::NoModifier,
+                    table.visualItemRect(table.item(1, 1)).center());
+  ASSERT_TRUE(annotated.wait(20000));
+  const ui::SnapshotPtr redecided = window.latestSnapshot();
+  EXPECT_EQ(redecided->frame, frozen->frame);
+  EXPECT_EQ(redecided->percepts.at(percept).anchor_id, chosen) << "the node re-decided the frame";
+  EXPECT_TRUE(redecided->view) << "with the frame's images";
+
+  // The labels are stored here: one row per candidate shown, the chosen one 1.
+  std::vector<learning::LabelRow> rows =
+      learning::LabelStore::open(store_path.toStdString()).rows();
+  ASSERT_EQ(rows.size(), shown.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].anchor_id, shown[i].anchor_id);
+    EXPECT_EQ(rows[i].similarities, shown[i].similarities);
+    EXPECT_EQ(rows[i].label, shown[i].anchor_id == chosen ? 1 : 0);
+    EXPECT_EQ(rows[i].annotator, "ada");
+    EXPECT_EQ(rows[i].percept_id, outline.percept_id);
+  }
+
+  // Undo: the node reverts its frame and the rows go from the store here.
+  controller.undoAnnotation();
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] { return learning::LabelStore::open(store_path.toStdString()).rows().empty(); }, 20000));
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] {
+        return window.latestSnapshot()->percepts.at(percept).anchor_id ==
+               frozen->percepts.at(percept).anchor_id;
+      },
+      20000))
+      << "the node reverted its frame";
+
+  // Unfreeze: the node takes frames again.
+  window.findChild<QAction*>(QStringLiteral("freeze_action"))->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return controller.isPlaying(); }, 10000));
+  playUntil(3.6);
+  EXPECT_GT(window.latestSnapshot()->frame, frozen->frame);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace anchorlab::ros

@@ -1,0 +1,284 @@
+#include <cmath>
+#include <exception>
+#include <utility>
+
+#include <anchorlab/pipeline/snapshot_json.hpp>
+#include <anchorlab/ui/monitor_worker.hpp>
+
+namespace anchorlab::ui {
+
+MonitorWorker::MonitorWorker(std::unique_ptr<pipeline::RemoteAnchoring> remote)
+    : remote_(std::move(remote)) {
+  // 15–30 snapshots a second come in; polling at 50 Hz shows each within a frame.
+  poll_timer_.setInterval(20);
+  connect(&poll_timer_, &QTimer::timeout, this, &MonitorWorker::poll);
+  // Started on the worker thread, from the first request that arrives there.
+  QMetaObject::invokeMethod(
+      this, [this] { poll_timer_.start(); }, Qt::QueuedConnection);
+}
+
+MonitorWorker::~MonitorWorker() = default;
+
+void MonitorWorker::poll() {
+  const QString status = QString::fromStdString(remote_->status());
+  if (status != status_) {
+    status_ = status;
+    emit statusChanged(status_);
+  }
+  for (const std::string& warning : remote_->takeWarnings()) {
+    emit annotationFailed(QString::fromStdString(warning));
+  }
+  for (SnapshotPtr& snapshot : remote_->takeSnapshots()) {
+    newest_ = snapshot;
+    QString uncertain;
+    if (stop_at_uncertain_ && playing_) {
+      double closest = uncertain_margin_;
+      for (const anchoring::AnchoringEvent& event : snapshot->events) {
+        if (event.pair && std::abs(event.pair->score) < closest) {
+          closest = std::abs(event.pair->score);
+          uncertain = QString::fromStdString(event.percept_id);
+        }
+      }
+    }
+    const std::size_t frame = snapshot->frame;
+    emit snapshotMade(generation_, std::move(snapshot));
+    if (!uncertain.isEmpty()) {
+      pause();
+      emit stoppedAtUncertain(generation_, frame, uncertain);
+    }
+  }
+}
+
+std::optional<pipeline::AnnotationReply> MonitorWorker::ask(pipeline::AnnotationRequest request,
+                                                            double timeout_s) {
+  try {
+    pipeline::AnnotationReply reply = remote_->ask(std::move(request), timeout_s);
+    if (!reply.ok) {
+      emit annotationFailed(QString::fromStdString(reply.error));
+      return std::nullopt;
+    }
+    return reply;
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+    return std::nullopt;
+  }
+}
+
+void MonitorWorker::play() {
+  pipeline::AnnotationRequest request;
+  request.op = "resume";
+  if (ask(request, kFreezeTimeoutS) && !playing_) {
+    playing_ = true;
+    emit playingChanged(true);
+  }
+}
+
+void MonitorWorker::pause() {
+  pipeline::AnnotationRequest request;
+  request.op = "freeze";
+  if (ask(request, kFreezeTimeoutS) && playing_) {
+    playing_ = false;
+    emit playingChanged(false);
+  }
+}
+
+void MonitorWorker::step() {
+  // A live system has no next frame to ask for: the camera decides.
+}
+
+void MonitorWorker::restart(quint64 generation) {
+  // The controller drops reports of older generations; ours go on under the new one.
+  generation_ = generation;
+  emit annotationFailed(tr("Monitor mode: the remote node's run cannot be restarted from here"));
+}
+
+void MonitorWorker::replaceSource(
+    std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> /*source*/, quint64 generation) {
+  generation_ = generation;
+  emit annotationFailed(tr("Monitor mode shows %1; start anchorlab without --monitor to open "
+                           "files")
+                            .arg(QString::fromStdString(remote_->name())));
+}
+
+void MonitorWorker::setReasonerFactory(ReasonerFactory /*factory*/) {
+  // The reasoner runs in the remote node.
+}
+
+void MonitorWorker::setQuery(const QString& goal) {
+  if (!goal.trimmed().isEmpty()) {
+    emit queryAnswered(goal, {},
+                       tr("monitor mode: the reasoner runs in the node; ask it there "
+                          "(anchorlab run --query)"));
+  }
+}
+
+void MonitorWorker::setSpeed(double /*speed*/) {
+  // Live: the camera sets the pace.
+}
+
+void MonitorWorker::setMatcher(std::shared_ptr<const anchoring::Matcher> /*matcher*/) {
+  emit annotationFailed(
+      tr("Monitor mode: the matcher is the node's; start anchorlab ros with --matcher FILE"));
+}
+
+void MonitorWorker::openLabelStore(const QString& path,
+                                   const pipeline::AnnotationSession::Params& params) {
+  try {
+    store_ = learning::LabelStore::open(path.toStdString());
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+    return;
+  }
+  params_ = params;
+  decision_ids_.clear();
+  emit labelStoreOpened(path);
+}
+
+bool MonitorWorker::hasStore() {
+  if (!store_) {
+    emit annotationFailed(tr("Open a label store first (Annotate ▸ Label store…)"));
+  }
+  return store_.has_value();
+}
+
+void MonitorWorker::requestCandidates(std::size_t frame, const QString& percept_id, int count,
+                                      double window_k_s) {
+  if (!hasStore()) {
+    return;
+  }
+  pipeline::AnnotationRequest request;
+  request.op = "candidates";
+  request.frame = frame;
+  request.percept = percept_id.toStdString();
+  request.count = static_cast<std::size_t>(std::max(1, count));
+  if (window_k_s >= 0.0) {
+    request.window_k_s = window_k_s;
+  }
+  if (const std::optional<pipeline::AnnotationReply> reply = ask(request)) {
+    emit candidatesReady(percept_id, reply->candidates);
+  }
+}
+
+SnapshotPtr MonitorWorker::withViewOf(const nlohmann::json& document) const {
+  auto snapshot = std::make_shared<pipeline::Snapshot>(
+      pipeline::snapshotFromJson(document, remote_->name() + " reply"));
+  if (newest_ && newest_->frame == snapshot->frame) {
+    // The images are the frame's own; beliefs are kept by a re-decision, so are the particles.
+    snapshot->view = newest_->view;
+    for (pipeline::AnchorSummary& anchor : snapshot->anchors) {
+      for (const pipeline::AnchorSummary& before : newest_->anchors) {
+        if (before.id == anchor.id && before.belief && anchor.belief) {
+          anchor.belief->particles = before.belief->particles;
+        }
+      }
+    }
+  }
+  return snapshot;
+}
+
+void MonitorWorker::reportCounts(const pipeline::AnnotationReply& reply) {
+  emit annotationCountsChanged(reply.counts, reply.can_undo, reply.can_redo);
+}
+
+void MonitorWorker::annotate(std::size_t frame, const QString& percept_id,
+                             const CandidateList& shown, const std::optional<std::string>& chosen,
+                             double k_s) {
+  if (!hasStore()) {
+    return;
+  }
+  pipeline::AnnotationRequest request;
+  request.op = "decide";
+  request.frame = frame;
+  request.percept = percept_id.toStdString();
+  request.shown = shown;
+  request.chosen = chosen;
+  request.k_s = k_s;
+  const std::optional<pipeline::AnnotationReply> reply = ask(request);
+  if (!reply || !reply->labels) {
+    return;
+  }
+  try {
+    learning::Decision labels = *reply->labels;
+    labels.annotator = params_.annotator;
+    labels.session = params_.session;
+    // No anchor to compare with is an acquire without labels, as in AnnotationSession.
+    decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
+    if (reply->snapshot) {
+      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
+    }
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts(*reply);
+}
+
+void MonitorWorker::undoAnnotation() {
+  if (!store_) {
+    return;
+  }
+  pipeline::AnnotationRequest request;
+  request.op = "undo";
+  const std::optional<pipeline::AnnotationReply> reply = ask(request);
+  if (!reply) {
+    return;
+  }
+  try {
+    if (reply->changed && !decision_ids_.empty()) {
+      if (decision_ids_.back() != 0) {
+        store_->removeDecision(decision_ids_.back());
+      }
+      decision_ids_.pop_back();
+    }
+    if (reply->snapshot) {
+      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
+    }
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts(*reply);
+}
+
+void MonitorWorker::redoAnnotation() {
+  if (!store_) {
+    return;
+  }
+  pipeline::AnnotationRequest request;
+  request.op = "redo";
+  const std::optional<pipeline::AnnotationReply> reply = ask(request);
+  if (!reply) {
+    return;
+  }
+  try {
+    if (reply->changed && reply->labels) {
+      learning::Decision labels = *reply->labels;
+      labels.annotator = params_.annotator;
+      labels.session = params_.session;
+      decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
+    }
+    if (reply->snapshot) {
+      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
+    }
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts(*reply);
+}
+
+void MonitorWorker::setStopAtUncertain(bool on, double margin) {
+  stop_at_uncertain_ = on;
+  uncertain_margin_ = margin;
+}
+
+void MonitorWorker::withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) {
+  if (!store_) {
+    emit labelStoreMessage(tr("Open a label store first (Annotate ▸ Label store…)"), true);
+    return;
+  }
+  try {
+    emit labelStoreMessage(QString::fromStdString(task(*store_)), false);
+  } catch (const std::exception& e) {
+    emit labelStoreMessage(QString::fromUtf8(e.what()), true);
+  }
+}
+
+}  // namespace anchorlab::ui

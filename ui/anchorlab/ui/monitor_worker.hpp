@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QTimer>
+
+#include <anchorlab/pipeline/remote_anchoring.hpp>
+#include <anchorlab/ui/worker_base.hpp>
+
+namespace anchorlab::ui {
+
+/// The worker of monitor mode (`anchorlab --monitor`): it shows the snapshots of an anchoring
+/// system that runs elsewhere (`anchorlab ros`) and annotates against it. Pause freezes the
+/// remote system, so its newest frame stays the one to annotate; play resumes it. A decision
+/// is sent to the remote system, which re-decides its frame and sends the labels back; they are
+/// stored here, in this process's label store. Undo and redo work the same way.
+///
+/// Restart, a new source, another matcher and queries belong to the remote system: they are
+/// refused with a message. Internal to anchorlab_ui.
+class MonitorWorker : public WorkerBase {
+  Q_OBJECT
+
+ public:
+  /// How long a request waits for the remote system's reply.
+  static constexpr double kReplyTimeoutS = 10.0;
+  /// Freeze and resume wait less: the window must not hang on a node that went away.
+  static constexpr double kFreezeTimeoutS = 3.0;
+
+  explicit MonitorWorker(std::unique_ptr<pipeline::RemoteAnchoring> remote);
+  ~MonitorWorker() override;
+
+  void play() override;
+  void pause() override;
+  void step() override;
+  void restart(quint64 generation) override;
+  void replaceSource(std::shared_ptr<std::unique_ptr<pipeline::PerceptSource>> source,
+                     quint64 generation) override;
+  void setReasonerFactory(ReasonerFactory factory) override;
+  void setQuery(const QString& goal) override;
+  void setSpeed(double speed) override;
+  void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) override;
+
+  void openLabelStore(const QString& path,
+                      const pipeline::AnnotationSession::Params& params) override;
+  void requestCandidates(std::size_t frame, const QString& percept_id, int count,
+                         double window_k_s) override;
+  void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
+                const std::optional<std::string>& chosen, double k_s) override;
+  void undoAnnotation() override;
+  void redoAnnotation() override;
+  void setStopAtUncertain(bool on, double margin) override;
+  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) override;
+
+ private:
+  /// Takes the snapshots that came, and says when the remote status changes.
+  void poll();
+  /// Sends `request`; the reply, or null with annotationFailed.
+  std::optional<pipeline::AnnotationReply> ask(pipeline::AnnotationRequest request,
+                                               double timeout_s = kReplyTimeoutS);
+  /// The reply's snapshot with the images and particles of the snapshot it re-decides.
+  SnapshotPtr withViewOf(const nlohmann::json& document) const;
+  void reportCounts(const pipeline::AnnotationReply& reply);
+  bool hasStore();
+
+  std::unique_ptr<pipeline::RemoteAnchoring> remote_;
+  QTimer poll_timer_{this};
+  std::optional<learning::LabelStore> store_;
+  pipeline::AnnotationSession::Params params_;
+  /// Ids in the local store of the remote session's decisions, newest last (undo removes the
+  /// last one); the remote session keeps the same order.
+  std::vector<std::int64_t> decision_ids_;
+  SnapshotPtr newest_;
+  QString status_;
+  quint64 generation_ = 0;
+  bool playing_ = true;
+  bool stop_at_uncertain_ = false;
+  double uncertain_margin_ = 0.25;
+};
+
+}  // namespace anchorlab::ui
