@@ -20,7 +20,10 @@ def inline_defs(schema, store):
             if isinstance(ref, str) and "#" in ref and ref.split("#", 1)[0] in store:
                 uri, fragment = ref.split("#", 1)
                 for name, definition in store[uri].get("$defs", {}).items():
-                    defs.setdefault(name, definition)
+                    if name not in defs:
+                        # Copied definitions may refer to a third schema: rewritten too.
+                        defs[name] = None
+                        defs[name] = rewrite(definition)
                 node = dict(node, **{"$ref": "#" + fragment})
             return {key: rewrite(value) for key, value in node.items()}
         if isinstance(node, list):

@@ -26,8 +26,11 @@ set_tests_properties(ros_live PROPERTIES LABELS "ros" TIMEOUT 300)
 add_executable(anchorlab_ros_node_tests ros_node_test.cpp)
 target_link_libraries(anchorlab_ros_node_tests PRIVATE anchorlab_ros anchorlab_core
                                                        GTest::gtest_main anchorlab_warnings)
+find_program(ANCHORLAB_ROS_TEST_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 target_compile_definitions(anchorlab_ros_node_tests
-                           PRIVATE ANCHORLAB_BINARY="$<TARGET_FILE:anchorlab>")
+                           PRIVATE ANCHORLAB_BINARY="$<TARGET_FILE:anchorlab>"
+                                   ANCHORLAB_PYTHON3="${ANCHORLAB_ROS_TEST_PYTHON3}"
+                                   ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(anchorlab_ros_node_tests anchorlab)
 add_test(NAME ros_node COMMAND anchorlab_ros_node_tests)
 set_tests_properties(ros_node PROPERTIES LABELS "ros" TIMEOUT 600)

@@ -114,6 +114,45 @@ class NodeListener {
   std::map<::ros::Time, visualization_msgs::MarkerArray::ConstPtr> markers_;
 };
 
+/// A client of the node's annotation protocol speaking raw JSON, as any ROS tool could.
+class AnnotationClient {
+ public:
+  explicit AnnotationClient(AnchorlabTopics topics = {}) : topics_(std::move(topics)) {
+    ::ros::NodeHandle nh;
+    requests_ = nh.advertise<std_msgs::String>(topics_.request(), 4);
+    const boost::function<void(const std_msgs::String::ConstPtr&)> on_reply =
+        [this](const std_msgs::String::ConstPtr& m) {
+          const nlohmann::json reply = nlohmann::json::parse(m->data);
+          const std::lock_guard<std::mutex> lock(mutex_);
+          replies_[reply.at("id").get<std::uint64_t>()] = reply;
+        };
+    replies_sub_ = nh.subscribe<std_msgs::String>(topics_.reply(), 16, on_reply);
+  }
+  bool connected() const {
+    return requests_.getNumSubscribers() > 0 && replies_sub_.getNumPublishers() > 0;
+  }
+  void send(const nlohmann::json& request) {
+    std_msgs::String message;
+    message.data = request.dump();
+    requests_.publish(message);
+  }
+  bool hasReply(std::uint64_t id) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return replies_.count(id) > 0;
+  }
+  nlohmann::json reply(std::uint64_t id) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return replies_.at(id);
+  }
+
+ private:
+  AnchorlabTopics topics_;
+  ::ros::Publisher requests_;
+  ::ros::Subscriber replies_sub_;
+  mutable std::mutex mutex_;
+  std::map<std::uint64_t, nlohmann::json> replies_;
+};
+
 /// The texts of a marker array's id markers that are shown ("cup-1", "block-1 (tracked)").
 inline std::set<std::string> shownIds(const visualization_msgs::MarkerArray& markers) {
   std::set<std::string> ids;

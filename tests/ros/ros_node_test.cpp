@@ -1,7 +1,9 @@
 // `anchorlab ros` as a separate process against a real roscore on a free loopback port: this
 // test is the camera (the simulated shell game in kinect2_bridge layout) and listens to what the
 // node publishes; then the master is killed and restarted, and the node goes on.
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,49 @@ TEST(AnchorlabNode, MarkersNameTheShellGameAnchorsAndTheNodeOutlivesAMasterResta
   }
   EXPECT_GT(particle_points, 0u);
   const std::size_t frame_before = last.at("frame").get<std::size_t>();
+
+  // Any ROS tool can speak the annotation protocol: freeze, then the candidates of a percept.
+  test::AnnotationClient client;
+  ASSERT_TRUE(waitFor([&] { return client.connected(); }, 30));
+  nlohmann::json request = {{"op", "freeze"},
+                            {"client", "test"},
+                            {"id", 1},
+                            {"frame", 0},
+                            {"percept", ""},
+                            {"count", 3},
+                            {"window_k", nullptr},
+                            {"shown", nlohmann::json::array()},
+                            {"chosen", nullptr},
+                            {"k", 0.0}};
+  client.send(request);
+  ASSERT_TRUE(waitFor([&] { return client.hasReply(1); }, 20));
+  EXPECT_TRUE(client.reply(1).at("frozen").get<bool>());
+  request["op"] = "candidates";
+  request["id"] = 2;
+  request["frame"] = frame_before;
+  request["percept"] = last.at("percepts").at(0).at("id");
+  client.send(request);
+  ASSERT_TRUE(waitFor([&] { return client.hasReply(2); }, 20));
+  const nlohmann::json reply = client.reply(2);
+  EXPECT_TRUE(reply.at("ok").get<bool>()) << reply.dump();
+  EXPECT_FALSE(reply.at("candidates").empty());
+  request["op"] = "resume";
+  request["id"] = 3;
+  client.send(request);
+  ASSERT_TRUE(waitFor([&] { return client.hasReply(3); }, 20));
+  EXPECT_FALSE(client.reply(3).at("frozen").get<bool>());
+  // What crossed the topics matches the documented schemas.
+  const auto validate = [&](const char* schema, const nlohmann::json& document) {
+    const std::filesystem::path file = dir / (std::string(schema) + ".json");
+    std::ofstream(file) << document.dump(1);
+    const std::string command = std::string(ANCHORLAB_PYTHON3) + " " + ANCHORLAB_SOURCE_DIR +
+                                "/tests/app/validate_json.py " + ANCHORLAB_SOURCE_DIR +
+                                "/resources/schemas/" + schema + ".schema.json " + file.string();
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  };
+  validate("live-snapshot", last);
+  validate("annotation-request", request);
+  validate("annotation-reply", reply);
 
   // The master goes away and comes back: the node advertises and subscribes again and goes on
   // with the same anchors.
