@@ -9,7 +9,9 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QProcess>
 
+#include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
 #include <anchorlab/ui/main_window.hpp>
@@ -107,6 +109,41 @@ QStringList shippedScenarioNames() {
   return names;
 }
 
+/// The window's own `anchorlab ros` node for --ros: the anchoring runs there, on the live
+/// topics, and the window monitors it (so its worker never blocks on the camera, and RViz sees
+/// the node's markers too). The node gets the window's configuration, matcher, reasoning and
+/// camera options, and a namespace of its own; it is stopped when the window closes.
+std::unique_ptr<QProcess> startWindowNode(const QCommandLineParser& parser, const QString& ns) {
+  QStringList arguments = {"ros", "--namespace", ns, "--parent-pid",
+                           QString::number(QCoreApplication::applicationPid())};
+  for (const char* option :
+       {"config", "matcher", "reasoning-model", "particles", "kinect2-base", "resolution"}) {
+    if (parser.isSet(option)) {
+      arguments << QStringLiteral("--%1").arg(option) << parser.value(option);
+    }
+  }
+  if (parser.isSet("no-reasoning")) {
+    arguments << "--no-reasoning";
+  }
+  auto node = std::make_unique<QProcess>();
+  node->setProcessChannelMode(QProcess::ForwardedChannels);
+  node->start(QCoreApplication::applicationFilePath(), arguments);
+  if (!node->waitForStarted(10000)) {
+    throw InputError("--ros: could not start `anchorlab ros`: " +
+                     node->errorString().toStdString());
+  }
+  return node;
+}
+
+/// Stops the window's node (SIGTERM, which it handles), for certain after 5 s.
+void stopWindowNode(QProcess& node) {
+  node.terminate();
+  if (!node.waitForFinished(5000)) {
+    node.kill();
+    node.waitForFinished(2000);
+  }
+}
+
 bool asksForHelpOrVersion(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const QString argument(argv[i]);
@@ -155,14 +192,15 @@ int guiCommand(int argc, char** argv) {
                  qPrintable(parser.positionalArguments().first()));
     return 2;
   }
-  if (parser.isSet("ros") && !parser.isSet("monitor")) {
-    // The worker would block on the topics between frames, and pause / restart with it.
-    std::fprintf(stderr,
-                 "anchorlab: the window does not play live topics yet; use anchorlab run --ros\n");
-    return 2;
-  }
   try {
-    const bool monitor = parser.isSet("monitor");
+    // Live topics: the window starts a node of its own and monitors it.
+    std::unique_ptr<QProcess> node;
+    QString ns = parser.value("namespace");
+    if (parser.isSet("ros") && !parser.isSet("monitor")) {
+      ns = QStringLiteral("/anchorlab_window_%1").arg(QCoreApplication::applicationPid());
+      node = startWindowNode(parser, ns);
+    }
+    const bool monitor = parser.isSet("monitor") || node;
     CommonInputs inputs;
     if (monitor) {
       // The node has the input, the matcher and the reasoner; the window only its settings.
@@ -184,7 +222,7 @@ int guiCommand(int argc, char** argv) {
     // then gets its own on the worker thread.
     const bool reasoning = !monitor && reasonerFrom(parser, inputs.params.reasoning) != nullptr;
     const std::unique_ptr<ui::ReplayController> controller =
-        monitor ? std::make_unique<ui::ReplayController>(monitorLink(parser))
+        monitor ? std::make_unique<ui::ReplayController>(monitorLink(parser, ns.toStdString()))
                 : std::make_unique<ui::ReplayController>(
                       std::move(inputs.source), inputs.params.anchoring, inputs.matcher, speed);
     if (reasoning) {
@@ -254,6 +292,9 @@ int guiCommand(int argc, char** argv) {
     window.show();
     controller->play();
     const int loop_code = application.exec();
+    if (node) {
+      stopWindowNode(*node);
+    }
     return exit_code != 0 ? exit_code : loop_code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "anchorlab: %s\n", e.what());

@@ -63,9 +63,10 @@ std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
   return std::make_unique<ros::RosbagSource>(path, topicsFrom(parser, "qhd"));
 }
 
-std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser) {
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser,
+                                                       const std::string& ns) {
   ros::AnchorlabTopics node;
-  node.ns = parser.value("namespace").toStdString();
+  node.ns = ns;
   if (node.ns.empty() || node.ns.front() != '/') {
     throw InputError("--namespace: expected a name starting with '/', got '" + node.ns + "'");
   }

@@ -29,8 +29,10 @@ int exportCommand(const QStringList& arguments);
 /// snapshots out; annotation requests answered).
 int rosNodeCommand(const QStringList& arguments);
 
-/// The window's monitor mode: the `anchorlab ros` node of --namespace and the camera topics of
-/// --kinect2-base / --resolution on ROS_MASTER_URI. Throws InputError in a build without ROS.
-std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser);
+/// The window's monitor mode: the `anchorlab ros` node of namespace `ns` and the camera topics
+/// of --kinect2-base / --resolution on ROS_MASTER_URI. Throws InputError in a build without
+/// ROS, or for a namespace that does not start with '/'.
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser,
+                                                       const std::string& ns);
 
 }  // namespace anchorlab::app

@@ -37,7 +37,8 @@ int exportCommand(const QStringList& /*arguments*/) {
   return 1;
 }
 
-std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& /*parser*/) {
+std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& /*parser*/,
+                                                       const std::string& /*ns*/) {
   throw InputError(std::string("--monitor: ") + kNoRos);
 }
 

@@ -1,5 +1,6 @@
 // `anchorlab ros`: the anchoring system as a ROS node (built with anchorlab_ros only).
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <thread>
 
 #include <QCommandLineParser>
+#include <signal.h>
+#include <sys/types.h>
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/annotation_protocol.hpp>
@@ -41,6 +44,8 @@ struct NodeOptions {
   ros::AnchorlabTopics topics;
   /// Exit after this long without a frame; ≤ 0: run until SIGINT / SIGTERM.
   double idle_exit_s = 0.0;
+  /// Exit when this process is gone (the window that started the node); 0: never.
+  pid_t parent = 0;
 };
 
 NodeOptions nodeOptionsFrom(const QCommandLineParser& parser) {
@@ -62,7 +67,18 @@ NodeOptions nodeOptionsFrom(const QCommandLineParser& parser) {
       throw InputError("--ros-timeout: expected seconds > 0");
     }
   }
+  if (parser.isSet("parent-pid")) {
+    bool ok = false;
+    options.parent = static_cast<pid_t>(parser.value("parent-pid").toInt(&ok));
+    if (!ok || options.parent <= 0) {
+      throw InputError("--parent-pid: expected a process id");
+    }
+  }
   return options;
+}
+
+bool alive(pid_t pid) {
+  return ::kill(pid, 0) == 0 || errno == EPERM;
 }
 
 void printWarnings(const std::vector<std::string>& warnings) {
@@ -82,6 +98,8 @@ int runNode(const QCommandLineParser& parser) {
 
   auto frames = std::make_unique<ros::RosTopicSource>(options.camera);
   ros::RosTopicSource& camera = *frames;
+  // A node behind the camera answers for the newest frame, not for one that waited.
+  camera.setKeptFrames(1);
   // No timeout of the source's own: the loop polls with waitForFrame.
   pipeline::PerceivingSource perceiving(
       std::move(frames), makePerception(params),
@@ -106,6 +124,11 @@ int runNode(const QCommandLineParser& parser) {
   std_msgs::Header last_header;
   std::shared_ptr<const pipeline::Snapshot> last;
   while (!g_stop) {
+    if (options.parent > 0 && !alive(options.parent)) {
+      // The window that started this node is gone (even if killed): so is its node.
+      std::fprintf(stderr, "anchorlab ros: process %d is gone; exiting\n", options.parent);
+      break;
+    }
     if (camera.subscriptions() != advertised_for) {
       // The master restarted: the camera source subscribed again, so must we.
       link.advertise();
@@ -189,6 +212,9 @@ int rosNodeCommand(const QStringList& arguments) {
   parser.addOption({"ros-timeout",
                     "Exit after this many seconds without a frame (default: run until Ctrl+C).",
                     "SECONDS"});
+  parser.addOption({"parent-pid",
+                    "Exit when process PID is gone (the window's own node, anchorlab --ros).",
+                    "PID"});
   if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "ros")) {
     return *exit;
   }

@@ -203,14 +203,25 @@ sleep 4
 timeout 60 rosbag play -q -d 1 -r 0.25 "$work/live.bag" >/dev/null 2>&1
 wait "$run_pid"
 check "run --ros exits 0" [ $? -eq 0 ]
-kill -INT -- -"$roscore_pid" 2>/dev/null; wait "$roscore_pid" 2>/dev/null
 check "run --ros report matches its schema" validate run-report.schema.json "$work/live.json"
 check "run --ros anchored the live frames" "$python" -c "
 import json, sys; r = json.load(open('$work/live.json'))
 sys.exit(0 if r['input']['kind'] == 'ros' and len(r['frames']) >= 2 and r['summary']['anchors'] >= 2 else 1)"
+# The window on live topics: it starts its own `anchorlab ros` node and monitors it; the
+# screenshot and the exported anchors are of a live frame, and the node goes with the window.
+QT_QPA_PLATFORM=offscreen timeout 120 "$anchorlab" --ros --no-reasoning --screenshot "$work/live.png" \
+  --after 0.1 --export-anchors "$work/live-anchors.json" >"$work/window-ros.out" 2>&1 &
+window_pid=$!
+sleep 6
+# Two subscribers of each 16 MB cloud now (the node and the window): played slower still.
+timeout 60 rosbag play -q -d 2 -r 0.05 "$work/live.bag" >/dev/null 2>&1
+wait "$window_pid"
+check "the window on --ros exits 0 after its screenshot" [ $? -eq 0 ]
+check "the window on --ros saved a PNG" [ -s "$work/live.png" ]
+check "the window on --ros exported the live anchors" validate anchors.schema.json "$work/live-anchors.json"
+check "the window's node went with it" bash -c "! pgrep -f 'anchorlab_window_$window_pid' >/dev/null"
+kill -INT -- -"$roscore_pid" 2>/dev/null; wait "$roscore_pid" 2>/dev/null
 unset ROS_MASTER_URI ROS_IP ROS_HOME ROS_LOG_DIR
-QT_QPA_PLATFORM=offscreen "$anchorlab" --ros >/dev/null 2>"$work/err"
-check "the window refuses --ros for now, saying what to use" contains "$work/err" "anchorlab run --ros"
 rm -f "$work/live.bag"
 
 # A percept file given by path, and a plain OpenCV SVM as the matcher.

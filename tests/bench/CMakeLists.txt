@@ -33,4 +33,12 @@ if(TARGET anchorlab_ros)
   add_executable(anchorlab_ros_bench ros_bench.cpp)
   target_link_libraries(anchorlab_ros_bench PRIVATE anchorlab_ros benchmark::benchmark
                         anchorlab_warnings)
+  # Stamp → markers through `anchorlab ros` on a real roscore (README "ROS").
+  add_executable(anchorlab_ros_latency_bench ros_latency_bench.cpp)
+  target_include_directories(anchorlab_ros_latency_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/ros)
+  target_link_libraries(anchorlab_ros_latency_bench PRIVATE anchorlab_ros benchmark::benchmark
+                        anchorlab_warnings)
+  target_compile_definitions(anchorlab_ros_latency_bench
+                             PRIVATE ANCHORLAB_BINARY="$<TARGET_FILE:anchorlab>")
+  add_dependencies(anchorlab_ros_latency_bench anchorlab)
 endif()

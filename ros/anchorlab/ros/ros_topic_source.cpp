@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -16,11 +17,7 @@
 #include <anchorlab/ros/stamp_synchronizer.hpp>
 
 namespace anchorlab::ros {
-namespace {
-
-constexpr std::size_t kKeptFrames = 2;
-
-}  // namespace
+namespace {}  // namespace
 
 struct RosTopicSource::Node {
   explicit Node(Kinect2Topics wanted) : topics(std::move(wanted)) {}
@@ -45,6 +42,9 @@ struct RosTopicSource::Node {
   std::optional<::ros::Time> last_stamp;
 
   int received = 0;
+  std::size_t kept_frames = 2;
+  std::size_t dropped = 0;
+  std::optional<std::chrono::steady_clock::time_point> last_drop_report;
 
   void keep(const std::optional<Kinect2Set>& done) {
     ++received;
@@ -56,11 +56,18 @@ struct RosTopicSource::Node {
       return;
     }
     ready.push_back(*done);
-    while (ready.size() > kKeptFrames) {
-      warnings.push_back(topics.points() + ": stamp " +
-                         stampText(ready.front().points->header.stamp) +
-                         " dropped: frames come faster than they are processed");
+    while (ready.size() > kept_frames) {
       ready.pop_front();
+      ++dropped;
+    }
+    // A consumer slower than the camera drops frames all the time: said once, then every 10 s
+    // with the count, not once per frame.
+    const auto now = std::chrono::steady_clock::now();
+    if (dropped > 0 && (!last_drop_report || now - *last_drop_report >= std::chrono::seconds(10))) {
+      warnings.push_back(topics.points() + ": " + std::to_string(dropped) +
+                         " frame(s) dropped: frames come faster than they are processed");
+      dropped = 0;
+      last_drop_report = now;
     }
     status = "receiving";
     arrived.notify_all();
@@ -176,6 +183,11 @@ bool RosTopicSource::waitForFrame(double wait_s) {
   return node_->arrived.wait_for(lock, std::chrono::duration<double>(wait_s), [this] {
     return node_->stopped || !node_->ready.empty();
   }) && !node_->stopped;
+}
+
+void RosTopicSource::setKeptFrames(std::size_t count) {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  node_->kept_frames = std::max<std::size_t>(1, count);
 }
 
 void RosTopicSource::dropPending() {

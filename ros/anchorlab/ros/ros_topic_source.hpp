@@ -48,6 +48,9 @@ class RosTopicSource : public sensing::FrameSource {
   int subscriptions() const;
   /// Waits up to `wait_s` for a complete frame; true when next() has one at once.
   bool waitForFrame(double wait_s);
+  /// How many complete frames wait for next() at most (default 2, at least 1); older ones are
+  /// dropped with a warning. One keeps the latency of a slow consumer lowest.
+  void setKeptFrames(std::size_t count);
   /// Forgets the frames received and not yet taken (while a monitor froze the node).
   void dropPending();
   /// Stamp and frame id of the frame the last next() returned (the next() thread only).

@@ -2,7 +2,6 @@
 // views, play, step and freeze (construction is in main_window.cpp, sources, files and
 // settings in main_window_io.cpp).
 
-
 #include <QAction>
 #include <QDockWidget>
 #include <QItemSelectionModel>
@@ -104,7 +103,9 @@ void MainWindow::showInViews(const SnapshotPtr& snapshot) {
 
   matcher_label_->setFullText(tr("Matcher: %1").arg(QString::fromStdString(s.matcher)));
   const std::size_t total = s.frame_total > 0 ? s.frame_total : controller_->frameCount();
-  frame_label_->setText(tr("Frame %1 / %2").arg(s.frame + 1).arg(total));
+  // A live input has no total.
+  frame_label_->setText(total > 0 ? tr("Frame %1 / %2").arg(s.frame + 1).arg(total)
+                                  : tr("Frame %1").arg(s.frame + 1));
   time_label_->setText(tr("t = %1 s").arg(s.time_s, 0, 'f', 3));
   QString pace = PipelineStatus::stageTimesText(s);
   if (following_ && pace_.framesPerSecond() > 0.0) {
