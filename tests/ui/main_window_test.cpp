@@ -16,6 +16,7 @@
 #include <anchorlab/ui/event_log_model.hpp>
 #include <anchorlab/ui/main_window.hpp>
 #include <anchorlab/ui/replay_controller.hpp>
+#include <anchorlab/ui/timeline_widget.hpp>
 
 #include "replay_test_support.hpp"
 
@@ -121,6 +122,21 @@ TEST(MainWindow, StepActionShowsOneFrame) {
             static_cast<int>(f.collector.snapshots[0]->anchors.size()));
   EXPECT_EQ(f.window.eventLogModel()->rowCount(),
             static_cast<int>(f.collector.snapshots[0]->events.size()));
+}
+
+TEST(MainWindow, AClickAheadOfTheHeadSeeksThereAndPauses) {
+  WindowFixture f(1.0);
+  f.action("step_action")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.window.latestSnapshot() != nullptr; }, kTimeoutMs));
+  auto* timeline = f.window.findChild<TimelineWidget*>();
+  ASSERT_NE(timeline, nullptr);
+  const std::size_t target = f.controller.frameCount() / 2;
+  QTest::mouseClick(timeline, Qt::LeftButton, Qt::NoModifier,
+                    QPoint(timeline->xForFrame(target), timeline->height() / 2));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return f.window.latestSnapshot()->frame >= target && !f.controller.isPlaying(); },
+      kTimeoutMs));
+  EXPECT_EQ(f.controller.speed(), 1.0) << "back at the speed chosen";
 }
 
 TEST(MainWindow, SpeedBoxSetsTheControllerSpeed) {

@@ -92,11 +92,19 @@ TEST(TimelineWidget, OnlyAvailableFramesCanBeChosen) {
   EXPECT_EQ(f.requested, (std::vector<std::size_t>{20, 60, 20, 30}));
 }
 
-TEST(TimelineWidget, UntilTheHistoryIsKnownFramesUpToTheHeadCanBeChosen) {
+TEST(TimelineWidget, AClickBeyondTheHeadAsksToSeekAhead) {
   TimelineFixture f;
   f.timeline.setHeadFrame(50);
+  std::vector<std::size_t> ahead;
+  QObject::connect(&f.timeline, &TimelineWidget::aheadRequested,
+                   [&](std::size_t frame) { ahead.push_back(frame); });
   f.clickAt(f.timeline.xForFrame(80));
-  EXPECT_EQ(f.requested, (std::vector<std::size_t>{50}));
+  EXPECT_TRUE(f.requested.empty());
+  EXPECT_EQ(ahead, (std::vector<std::size_t>{80}));
+  // Without a frame count (a live source) there is nothing ahead to seek to.
+  f.timeline.setFrameCount(0);
+  f.clickAt(f.timeline.xForFrame(50) + 40);
+  EXPECT_EQ(ahead.size(), 1u);
 }
 
 TEST(TimelineWidget, WithoutAFrameCountTheAxisGrowsWithTheHead) {

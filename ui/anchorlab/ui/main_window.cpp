@@ -317,6 +317,7 @@ void MainWindow::createViews() {
   connect(camera_view_, &CameraView::anchorClicked, this, &MainWindow::selectAnchor);
   connect(map_view_, &MapView::anchorClicked, this, &MainWindow::selectAnchor);
   connect(timeline_, &TimelineWidget::frameRequested, this, &MainWindow::showFrame);
+  connect(timeline_, &TimelineWidget::aheadRequested, this, &MainWindow::seekAhead);
 }
 
 void MainWindow::createStatusBar() {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPointer>
@@ -144,6 +146,9 @@ class MainWindow : public QMainWindow {
   /// Pauses and shows `frame` from the history (the nearest kept frame before it if it is no
   /// longer kept).
   void showFrame(std::size_t frame);
+  /// Seeks ahead to `frame`, not processed yet: plays as fast as possible up to it, then
+  /// pauses there (Play goes on at the chosen speed).
+  void seekAhead(std::size_t frame);
   /// One frame back in the history.
   void stepBack();
   /// Follows the newest snapshot again.
@@ -224,6 +229,8 @@ class MainWindow : public QMainWindow {
   QAction* cloud_action_ = nullptr;
   QMenu* open_menu_ = nullptr;
   QComboBox* speed_box_ = nullptr;
+  /// The frame a seek ahead plays to, while it does.
+  std::optional<std::size_t> seek_target_;
   AnnotationPanel* annotation_panel_ = nullptr;
   AnchorThumbnails thumbnails_;
   /// The percept an annotation was sent for (its event goes to the log when it comes back).

@@ -3,6 +3,7 @@
 // settings in main_window_io.cpp).
 
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -47,6 +48,13 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   }
   latest_ = snapshot;
   rendered_latest_ = false;
+  if (seek_target_ && snapshot->frame >= *seek_target_) {
+    // Arrived: pause here, back at the speed chosen.
+    seek_target_.reset();
+    controller_->pause();
+    controller_->setSpeed(speed_box_->currentData().toDouble());
+    statusBar()->showMessage(tr("Sought to frame %1").arg(snapshot->frame + 1));
+  }
   if (!render_timer_.isActive()) {
     render_timer_.start();
   }
@@ -133,6 +141,17 @@ void MainWindow::showFrame(std::size_t frame) {
   statusBar()->showMessage(
       tr("Showing frame %1 from the history (End or Play returns to the newest)")
           .arg(snapshot->frame + 1));
+}
+
+void MainWindow::seekAhead(std::size_t frame) {
+  if (controller_->isRemote() || frame >= controller_->frameCount()) {
+    return;
+  }
+  seek_target_ = frame;
+  showLive();
+  statusBar()->showMessage(tr("Seeking to frame %1…").arg(frame + 1));
+  controller_->setSpeed(0.0);
+  controller_->play();
 }
 
 void MainWindow::stepBack() {

@@ -206,7 +206,13 @@ void TimelineWidget::requestFrameAt(int x) {
 void TimelineWidget::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) {
     last_requested_.reset();
-    requestFrameAt(event->pos().x());
+    const std::size_t frame = frameAt(event->pos().x());
+    if (frame_count_ > 0 && frame > head_) {
+      // Not processed yet: anchoring is sequential, so the window plays there.
+      emit aheadRequested(frame);
+    } else {
+      requestFrameAt(event->pos().x());
+    }
   }
   QWidget::mousePressEvent(event);
 }

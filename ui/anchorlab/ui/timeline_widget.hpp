@@ -49,6 +49,9 @@ class TimelineWidget : public QWidget {
  signals:
   /// The user clicked (or dragged to) `frame`, inside the available range.
   void frameRequested(std::size_t frame);
+  /// The user clicked `frame` beyond the newest processed one (the run's frame count known):
+  /// a seek ahead, which the window plays up to.
+  void aheadRequested(std::size_t frame);
 
  protected:
   bool event(QEvent* event) override;
