@@ -219,7 +219,7 @@ wait "$window_pid"
 check "the window on --ros exits 0 after its screenshot" [ $? -eq 0 ]
 check "the window on --ros saved a PNG" [ -s "$work/live.png" ]
 check "the window on --ros exported the live anchors" validate anchors.schema.json "$work/live-anchors.json"
-check "the window's node went with it" bash -c "! pgrep -f 'anchorlab_window_$window_pid' >/dev/null"
+check "the window's node went with it" bash -c "! pgrep -f 'ros --namespace /anchorlab_window_' >/dev/null"
 kill -INT -- -"$roscore_pid" 2>/dev/null; wait "$roscore_pid" 2>/dev/null
 unset ROS_MASTER_URI ROS_IP ROS_HOME ROS_LOG_DIR
 rm -f "$work/live.bag"
