@@ -30,6 +30,7 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/anchor_markers.cpp
   anchorlab/ros/node_link.cpp
   anchorlab/ros/monitor_link.cpp
+  anchorlab/ros/bag_recorder.cpp
 )
 add_library(anchorlab::ros ALIAS anchorlab_ros)
 target_include_directories(anchorlab_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -45,3 +45,11 @@ add_dependencies(anchorlab_ros_monitor_tests anchorlab)
 add_test(NAME ros_monitor COMMAND anchorlab_ros_monitor_tests)
 set_tests_properties(ros_monitor PROPERTIES LABELS "ros" TIMEOUT 600
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1")
+
+# Recording live topics (BagRecorder), with its own roscore: a process of its own for the same
+# reason.
+add_executable(anchorlab_ros_recorder_tests bag_recorder_test.cpp)
+target_link_libraries(anchorlab_ros_recorder_tests PRIVATE anchorlab_ros anchorlab_core
+                                                           GTest::gtest_main anchorlab_warnings)
+add_test(NAME ros_recorder COMMAND anchorlab_ros_recorder_tests)
+set_tests_properties(ros_recorder PROPERTIES LABELS "ros" TIMEOUT 300)
