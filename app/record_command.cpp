@@ -13,6 +13,7 @@
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "app_options.hpp"
+#include "ros_inputs.hpp"
 
 namespace anchorlab::app {
 namespace {
@@ -47,6 +48,30 @@ Limits readLimits(const QCommandLineParser& parser) {
   return limits;
 }
 
+/// record --ros: the live topics to the bag --out.
+int recordRos(const QCommandLineParser& parser) {
+  for (const char* option : {"scenario", "seed", "camera", "force"}) {
+    if (parser.isSet(option)) {
+      std::fprintf(stderr, "anchorlab record: --%s does not apply to --ros\n", option);
+      return 2;
+    }
+  }
+  if (!parser.isSet("out")) {
+    std::fprintf(stderr, "anchorlab record: --ros needs --out OUT.bag\n");
+    return 2;
+  }
+  try {
+    const Limits limits = readLimits(parser);
+    if (limits.duration_s && *limits.duration_s <= 0.0) {
+      throw InputError("--duration: with --ros, expected seconds > 0");
+    }
+    return recordRosBag(parser, limits.frames, limits.duration_s);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "anchorlab record: %s\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int recordCommand(const QStringList& arguments) {
@@ -55,7 +80,10 @@ int recordCommand(const QStringList& arguments) {
       "Renders a simulated scenario and records it as a sequence directory in PCL's own "
       "formats: frame_NNNNNN.pcd (organized XYZRGBA, binary compressed), frame_NNNNNN.png "
       "(colour), frame_NNNNNN_depth.png (16-bit, mm), camera.yaml and frames.csv. It opens in "
-      "pcl_viewer and plays back as a sequence (README \"Recorded sequences\").");
+      "pcl_viewer and plays back as a sequence (README \"Recorded sequences\"). With --ros it "
+      "records the live kinect2_bridge topics and /tf_static to the rosbag --out instead, "
+      "until --frames, --duration (seconds from the first message), --ros-timeout quiet "
+      "seconds or Ctrl+C.");
   parser.addHelpOption();
   parser.addPositionalArgument("record", "The record verb.");
   parser.addOption({"scenario", "A shipped scenario by name, or a scenario file.", "NAME|FILE"});
@@ -63,12 +91,14 @@ int recordCommand(const QStringList& arguments) {
   parser.addOption({"camera",
                     "Overrides the scenario's Kinect2 stream: sd (512×424) or qhd (960×540).",
                     "sd|qhd"});
-  parser.addOption({"out", "The sequence directory (created when absent).", "DIR"});
+  parser.addOption(
+      {"out", "The sequence directory (created when absent); with --ros, the bag.", "DIR|BAG"});
   parser.addOption({"frames", "Record the first N frames only.", "N"});
   parser.addOption({"duration", "Record the frames from 0 to S seconds only.", "S"});
   parser.addOption({"force",
                     "Write into a non-empty directory that is not an anchorlab sequence (its "
                     "other files stay)."});
+  addRosOptions(parser);
   if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "record")) {
     return *exit;
   }
@@ -76,6 +106,15 @@ int recordCommand(const QStringList& arguments) {
     std::fprintf(stderr, "anchorlab record: unexpected argument '%s'\n",
                  qPrintable(parser.positionalArguments().at(1)));
     return 2;
+  }
+  if (parser.isSet("ros")) {
+    return recordRos(parser);
+  }
+  for (const char* option : {"ros-timeout", "kinect2-base", "resolution"}) {
+    if (parser.isSet(option)) {
+      std::fprintf(stderr, "anchorlab record: --%s applies to --ros only\n", option);
+      return 2;
+    }
   }
   if (!parser.isSet("scenario") || !parser.isSet("out")) {
     std::fprintf(stderr,

@@ -2,12 +2,15 @@
 // stands in otherwise).
 #include "ros_inputs.hpp"
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <optional>
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/bag_recorder.hpp>
 #include <anchorlab/ros/monitor_link.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
@@ -28,6 +31,49 @@ ros::Kinect2Topics topicsFrom(const QCommandLineParser& parser, const std::strin
   return topics;
 }
 
+double rosTimeoutFrom(const QCommandLineParser& parser) {
+  bool ok = false;
+  const double timeout_s = parser.value("ros-timeout").toDouble(&ok);
+  if (!ok || timeout_s <= 0.0) {
+    throw InputError("--ros-timeout: expected seconds > 0");
+  }
+  return timeout_s;
+}
+
+/// The recorder SIGINT and SIGTERM stop; a lock-free atomic, so the handler may read it.
+std::atomic<ros::BagRecorder*> g_stopped_by_signal{nullptr};
+
+extern "C" void stopRecording(int /*signal*/) {
+  if (ros::BagRecorder* recorder = g_stopped_by_signal.load()) {
+    recorder->stop();
+  }
+}
+
+/// While it lives, Ctrl+C (SIGINT) and SIGTERM stop `recorder` instead of killing the process,
+/// so the bag is closed with what it holds; the previous handlers come back afterwards.
+class StopOnSignals {
+ public:
+  explicit StopOnSignals(ros::BagRecorder& recorder) {
+    g_stopped_by_signal = &recorder;
+    struct sigaction action {};
+    action.sa_handler = stopRecording;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+    g_stopped_by_signal = nullptr;
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
 }  // namespace
 
 void addBagOptions(QCommandLineParser& parser) {
@@ -35,12 +81,16 @@ void addBagOptions(QCommandLineParser& parser) {
                     "A rosbag in kinect2_bridge layout (cloud, colour and depth images, camera "
                     "info; a camera pose on /tf_static) to play instead of a scenario.",
                     "FILE"});
+  addRosOptions(parser);
+}
+
+void addRosOptions(QCommandLineParser& parser) {
   parser.addOption({"ros",
                     "Live frames from kinect2_bridge's topics on the ROS master of "
                     "ROS_MASTER_URI instead of a scenario."});
   parser.addOption({"ros-timeout",
                     "With --ros: the input ends after this many seconds without a frame "
-                    "(default 10).",
+                    "(record: without a message; default 10).",
                     "SECONDS", "10"});
   parser.addOption({"kinect2-base", "Base of the kinect2_bridge topics (default /kinect2).", "NAME",
                     "/kinect2"});
@@ -48,14 +98,39 @@ void addBagOptions(QCommandLineParser& parser) {
 }
 
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser) {
-  bool ok = false;
-  const double timeout_s = parser.value("ros-timeout").toDouble(&ok);
-  if (!ok || timeout_s <= 0.0) {
-    throw InputError("--ros-timeout: expected seconds > 0");
-  }
   auto source = std::make_unique<ros::RosTopicSource>(topicsFrom(parser, "qhd"));
-  source->setTimeout(timeout_s);
+  source->setTimeout(rosTimeoutFrom(parser));
   return source;
+}
+
+int recordRosBag(const QCommandLineParser& parser, std::optional<std::size_t> frames,
+                 std::optional<double> duration_s) {
+  ros::BagRecorderParams params;
+  params.topics = topicsFrom(parser, "qhd");
+  params.timeout_s = rosTimeoutFrom(parser);
+  params.max_frames = frames.value_or(0);
+  params.max_duration_s = duration_s.value_or(0.0);
+  const std::string out = parser.value("out").toStdString();
+  ros::BagRecorder recorder(out, params);
+  const StopOnSignals stop_on_signals(recorder);
+  std::fprintf(stderr, "anchorlab record: recording %s/%s/… and %s to %s (Ctrl+C stops)\n",
+               params.topics.base.c_str(), params.topics.resolution.c_str(),
+               ros::Kinect2Topics::kTfStatic, out.c_str());
+  const ros::BagRecording recording = recorder.record([](const std::string& status) {
+    std::fprintf(stderr, "anchorlab record: %s\n", status.c_str());
+  });
+  for (const std::string& warning : recording.warnings) {
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  }
+  if (recording.messages == 0) {
+    std::fprintf(stderr, "anchorlab record: nothing recorded, no bag written: %s\n",
+                 recording.ended.c_str());
+    return 1;
+  }
+  std::printf("recorded %zu frames, %zu messages to %s: %llu bytes; ended: %s\n", recording.frames,
+              recording.messages, recording.path.c_str(),
+              static_cast<unsigned long long>(recording.bytes), recording.ended.c_str());
+  return 0;
 }
 
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 
 #include <QCommandLineParser>
 #include <QStringList>
@@ -10,8 +12,10 @@
 
 namespace anchorlab::app {
 
-/// Adds --bag, --kinect2-base and --resolution (the kinect2_bridge topics of a bag).
+/// Adds --bag and the options of addRosOptions.
 void addBagOptions(QCommandLineParser& parser);
+/// Adds --ros, --ros-timeout, --kinect2-base and --resolution (the kinect2_bridge topics).
+void addRosOptions(QCommandLineParser& parser);
 
 /// Live frames from kinect2_bridge's topics on ROS_MASTER_URI (--ros); the input ends after
 /// --ros-timeout seconds without a frame.
@@ -20,6 +24,15 @@ std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser
 /// Throws InputError naming the file, or saying that this build has no ROS.
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
                                                   const QCommandLineParser& parser);
+
+/// `anchorlab record --ros --out OUT.bag`: records the live kinect2_bridge topics and
+/// /tf_static of ROS_MASTER_URI to OUT.bag (ros::BagRecorder) until `frames` complete frames,
+/// `duration_s` seconds from the first message, --ros-timeout quiet seconds, or SIGINT / SIGTERM
+/// (which stop it cleanly, keeping what it wrote), and prints what it recorded. Returns the exit
+/// code: 1 when nothing came. Throws InputError naming the bag, or saying that this build has
+/// no ROS.
+int recordRosBag(const QCommandLineParser& parser, std::optional<std::size_t> frames,
+                 std::optional<double> duration_s);
 
 /// `anchorlab export --scenario NAME|FILE --bag OUT.bag [--seed S]`: a simulated scenario
 /// written as kinect2_bridge would publish it, so `rosbag play` and RViz show it.

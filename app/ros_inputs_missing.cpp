@@ -16,6 +16,10 @@ constexpr const char* kNoRos =
 
 void addBagOptions(QCommandLineParser& parser) {
   parser.addOption({"bag", "A rosbag to play (needs a build with ROS).", "FILE"});
+  addRosOptions(parser);
+}
+
+void addRosOptions(QCommandLineParser& parser) {
   parser.addOption({"ros", "Live kinect2_bridge topics (needs a build with ROS)."});
   parser.addOption(
       {"ros-timeout", "With --ros: seconds without a frame that end it.", "SECONDS", "10"});
@@ -24,6 +28,11 @@ void addBagOptions(QCommandLineParser& parser) {
 }
 
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& /*parser*/) {
+  throw InputError(std::string("--ros: ") + kNoRos);
+}
+
+int recordRosBag(const QCommandLineParser& /*parser*/, std::optional<std::size_t> /*frames*/,
+                 std::optional<double> /*duration_s*/) {
   throw InputError(std::string("--ros: ") + kNoRos);
 }
 
