@@ -51,13 +51,14 @@ class BagRecorderTest : public ::testing::Test {
         std::vector<std::string>{"roscore", "-p", std::to_string(port_)}, log());
   }
   static std::string log() { return (dir_ / "ros.log").string(); }
-  /// `--wait-for-subscribers`: the recorder is connected on every topic before the first frame
-  /// (a fixed `-d 1` lost the first frames once, under load); `-r 0.25`: the clouds cross
-  /// before the player exits (it drops what it has not sent, so its last cloud may not arrive).
+  /// The player waits until the recorder is connected on every topic (`--wait-for-subscribers`;
+  /// a fixed `-d 1` lost the first frames on a loaded machine), and stays after the last message
+  /// (`-k`) until the test ends it: on exit it drops the clouds it has not sent yet, which under
+  /// load were the last four.
   static std::unique_ptr<test::ChildProcess> play() {
     return std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"rosbag", "play", "-q", "--wait-for-subscribers", "-r", "0.25",
-                                 original().string()},
+        std::vector<std::string>{"rosbag", "play", "-q", "-k", "--wait-for-subscribers", "-r",
+                                 "0.25", original().string()},
         log());
   }
 
@@ -89,7 +90,7 @@ bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
 TEST_F(BagRecorderTest, RecordsThePlayedFramesAsTheyWere) {
   const fs::path recorded = dir_ / "recorded.bag";
   BagRecorderParams params;
-  params.max_frames = 6;
+  params.max_frames = kExported;
   params.timeout_s = 60.0;
   BagRecorder recorder(recorded.string(), params);
   auto recording = std::async(std::launch::async, [&] { return recorder.record(); });
@@ -111,10 +112,10 @@ TEST_F(BagRecorderTest, RecordsThePlayedFramesAsTheyWere) {
   const BagRecording result = recording.get();
   player.reset();
 
-  EXPECT_EQ(result.frames, 6u);
-  EXPECT_EQ(result.ended, "6 frames, as asked");
-  // The four messages of six frames, and the camera pose once: nothing of the seventh frame.
-  EXPECT_EQ(result.messages, 6u * 4u + 1u);
+  EXPECT_EQ(result.frames, kExported);
+  EXPECT_EQ(result.ended, std::to_string(kExported) + " frames, as asked");
+  // The four messages of each frame, and the camera pose once.
+  EXPECT_EQ(result.messages, kExported * 4 + 1);
   EXPECT_EQ(result.path, recorded.string());
   EXPECT_EQ(result.bytes, fs::file_size(recorded));
   EXPECT_FALSE(fs::exists(recorded.string() + ".active"));
@@ -123,7 +124,7 @@ TEST_F(BagRecorderTest, RecordsThePlayedFramesAsTheyWere) {
   // Header stamps as published; bag times are when they came, as `rosbag record` writes them.
   const auto played = cloudTimes(original());
   const auto kept = cloudTimes(recorded);
-  ASSERT_EQ(kept.size(), 6u);
+  ASSERT_EQ(kept.size(), kExported);
   for (std::size_t i = 0; i < kept.size(); ++i) {
     EXPECT_EQ(kept[i].first, played[i].first) << i;
     EXPECT_GT(kept[i].second, kept[i].first + ::ros::Duration(3600.0)) << i;
@@ -131,10 +132,10 @@ TEST_F(BagRecorderTest, RecordsThePlayedFramesAsTheyWere) {
 
   RosbagSource before(original().string(), Kinect2Topics{});
   RosbagSource after(recorded.string(), Kinect2Topics{});
-  EXPECT_EQ(after.frameCount(), 6u);
+  EXPECT_EQ(after.frameCount(), kExported);
   sensing::RgbdFrame a;
   sensing::RgbdFrame b;
-  for (int i = 0; i < 6; ++i) {
+  for (std::size_t i = 0; i < kExported; ++i) {
     ASSERT_TRUE(before.next(a));
     ASSERT_TRUE(after.next(b)) << i;
     EXPECT_EQ(b.time_s, a.time_s) << i;

@@ -27,16 +27,24 @@ TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
   const int port = test::useLoopbackMaster(dir);
   const std::string uri = "http://127.0.0.1:" + std::to_string(port);
 
-  // `rosbag play -d 1` waits after advertising, so the source's subscriptions are connected
-  // before the first frame goes out (nothing is latched), and `-r 0.25` leaves the 16 MB
-  // clouds time to cross before the player exits (it drops what it has not sent). Two short bags of
-  // the shell game, the second stamped later (a camera that went on).
+  // The player waits until the source is connected on the four topics (nothing is latched; a
+  // fixed `-d 1` lost every frame on a loaded machine), and stays after the last message (`-k`):
+  // on exit it drops the 16 MB clouds it has not sent. `-r 0.25` leaves them time to cross. Two
+  // short bags of the shell game, the second stamped later (a camera that went on).
   auto frames = test::shellGameFrames(8);
   BagExportParams params;
   exportBag(*frames, (dir / "first.bag").string(), params);
   params.start_s += 100;
   exportBag(*frames, (dir / "second.bag").string(), params);
   const std::string log = (dir / "ros.log").string();
+  const Kinect2Topics topics;
+  const auto play = [&](const std::string& bag) {
+    return std::make_unique<test::ChildProcess>(
+        std::vector<std::string>{"rosbag", "play", "-q", "-k", "--wait-for-subscribers", "-r",
+                                 "0.25", (dir / bag).string(), "--topics", topics.points(),
+                                 topics.color(), topics.depth(), topics.cameraInfo()},
+        log);
+  };
 
   RosTopicSource source(Kinect2Topics{});
   source.setTimeout(30.0);
@@ -51,10 +59,7 @@ TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
       waitFor([&] { return source.status().find("(no publisher)") != std::string::npos; }, 5))
       << source.status();
 
-  auto player = std::make_unique<test::ChildProcess>(
-      std::vector<std::string>{"rosbag", "play", "-q", "-d", "1", "-r", "0.25",
-                               (dir / "first.bag").string()},
-      log);
+  auto player = play("first.bag");
   sensing::RgbdFrame frame;
   ASSERT_TRUE(source.next(frame)) << (source.warnings().empty() ? "" : source.warnings().back());
   EXPECT_EQ(frame.bgr.cols, 960);
@@ -73,10 +78,7 @@ TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
   roscore = std::make_unique<test::ChildProcess>(
       std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
   ASSERT_TRUE(waitFor([&] { return source.subscriptions() == 2; }, 30)) << source.status();
-  player = std::make_unique<test::ChildProcess>(
-      std::vector<std::string>{"rosbag", "play", "-q", "-d", "1", "-r", "0.25",
-                               (dir / "second.bag").string()},
-      log);
+  player = play("second.bag");
   // Frames of the first bag still kept come first; then the second bag's, 100 s on.
   bool second_bag = false;
   for (int i = 0; i < 12 && !second_bag; ++i) {
