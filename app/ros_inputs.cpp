@@ -127,9 +127,13 @@ int recordRosBag(const QCommandLineParser& parser, std::optional<std::size_t> fr
                  recording.ended.c_str());
     return 1;
   }
-  std::printf("recorded %zu frames, %zu messages to %s: %llu bytes; ended: %s\n", recording.frames,
-              recording.messages, recording.path.c_str(),
-              static_cast<unsigned long long>(recording.bytes), recording.ended.c_str());
+  std::printf(
+      "recorded %zu frames, %zu messages to %s: %llu bytes, %.1f ms a frame to write; "
+      "ended: %s\n",
+      recording.frames, recording.messages, recording.path.c_str(),
+      static_cast<unsigned long long>(recording.bytes),
+      recording.frames ? 1000.0 * recording.writing_s / recording.frames : 0.0,
+      recording.ended.c_str());
   return 0;
 }
 

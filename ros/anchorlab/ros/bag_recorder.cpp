@@ -67,6 +67,7 @@ struct BagRecorder::Node {
   std::optional<::ros::Time> last_frame;
   std::size_t frames = 0;
   std::size_t messages = 0;
+  Clock::duration write_time{};
   std::optional<Clock::time_point> first_frame_message;
   std::optional<Clock::time_point> last_message;
   /// No more messages are taken (a limit was reached, or the recording ends).
@@ -84,7 +85,9 @@ struct BagRecorder::Node {
       return;
     }
     try {
+      const Clock::time_point start = Clock::now();
       writing();
+      write_time += Clock::now() - start;
       ++messages;
     } catch (const rosbag::BagException& e) {
       error = e.what();
@@ -368,6 +371,7 @@ BagRecording BagRecorder::record(const std::function<void(const std::string&)>& 
   BagRecording recording;
   recording.frames = node.frames;
   recording.messages = node.messages;
+  recording.writing_s = std::chrono::duration<double>(node.write_time).count();
   recording.ended = ended;
   recording.warnings = node.warnings;
   if (node.messages > 0) {

@@ -16,7 +16,7 @@ struct BagRecorderParams {
   Kinect2Topics topics;
   /// Complete frames to record (0: no limit). The bag then holds exactly these frames.
   std::size_t max_frames = 0;
-  /// Seconds to record, counted from the first message (≤ 0: no limit).
+  /// Seconds to record, counted from the first message on the four topics (≤ 0: no limit).
   double max_duration_s = 0.0;
   /// Seconds without any message (or, before the first, since record() began) that end the
   /// recording (≤ 0: never).
@@ -35,8 +35,10 @@ struct BagRecording {
   std::size_t messages = 0;
   /// Size of the closed bag file (bytes).
   std::uintmax_t bytes = 0;
-  /// Why it stopped: "6 frames, as asked", "2.5 s, as asked", "stopped", or "nothing came for 10 s
-  /// (waiting for /kinect2/qhd/points (no publisher))".
+  /// Time spent in rosbag's write (serialising and compressing), all messages (seconds).
+  double writing_s = 0.0;
+  /// Why it stopped: "6 frames, as asked", "2.5 s, as asked", "stopped", "no message for 10 s
+  /// (…)" or "nothing came for 10 s (waiting for /kinect2/qhd/points (no publisher))".
   std::string ended;
   /// Stamps that lacked some of their four messages, and the like.
   std::vector<std::string> warnings;
