@@ -192,6 +192,14 @@ check "bag with a bad resolution: says so" contains "$work/err" "expected sd, qh
 
 # --ros: live kinect2_bridge topics from a real roscore on a free loopback port, with
 # `rosbag play` of an exported bag as the camera; the run ends after --ros-timeout quiet seconds.
+# The player waits until every topic it plays has a subscriber (a fixed delay lost frames on a
+# loaded machine) and stays after its last message (-k; on exit it drops clouds not yet sent)
+# until stop_player.
+play_bag() {  # play_bag BAG [--topics T...]: in the background, as $player_pid
+  rosbag play -q -k --wait-for-subscribers -r 0.25 "$@" >/dev/null 2>&1 &
+  player_pid=$!
+}
+stop_player() { kill -INT "$player_pid" 2>/dev/null; wait "$player_pid" 2>/dev/null; }
 port=$("$python" -c "import socket; s=socket.socket(); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
 export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$work/ros" ROS_LOG_DIR="$work/ros"
 "$anchorlab" export --scenario simple-occlusion --frames 6 --bag "$work/live.bag" >/dev/null 2>&1
@@ -199,10 +207,11 @@ setsid roscore -p "$port" >"$work/roscore.log" 2>&1 &
 roscore_pid=$!
 "$anchorlab" run --ros --ros-timeout 15 --no-reasoning --report "$work/live.json" >"$work/live.out" 2>&1 &
 run_pid=$!
-sleep 4
-timeout 60 rosbag play -q -d 1 -r 0.25 "$work/live.bag" >/dev/null 2>&1
+play_bag "$work/live.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
+  /kinect2/qhd/image_depth_rect /kinect2/qhd/camera_info
 wait "$run_pid"
 check "run --ros exits 0" [ $? -eq 0 ]
+stop_player
 check "run --ros report matches its schema" validate run-report.schema.json "$work/live.json"
 check "run --ros anchored the live frames" "$python" -c "
 import json, sys; r = json.load(open('$work/live.json'))
@@ -220,7 +229,42 @@ check "the window on --ros exits 0 after its screenshot" [ $? -eq 0 ]
 check "the window on --ros saved a PNG" [ -s "$work/live.png" ]
 check "the window on --ros exported the live anchors" validate anchors.schema.json "$work/live-anchors.json"
 check "the window's node went with it" bash -c "! pgrep -f 'anchorlab_window_$window_pid' >/dev/null"
+
+# record --ros: the live topics (and /tf_static) to a bag that plays back with the frames
+# recorded; Ctrl+C stops it and keeps what it wrote; a bag that cannot be written is one line
+# naming it.
+"$anchorlab" record --ros --frames 6 --ros-timeout 30 --out "$work/recorded.bag" >"$work/record_ros.out" 2>"$work/record_ros.err" &
+record_pid=$!
+play_bag "$work/live.bag"
+wait "$record_pid"
+check "record --ros exits 0" [ $? -eq 0 ]
+stop_player
+check "record --ros says what it recorded" contains "$work/record_ros.out" "recorded 6 frames, 25 messages to $work/recorded.bag: "
+"$anchorlab" run --bag "$work/recorded.bag" --no-reasoning --report "$work/recorded.json" >/dev/null 2>&1
+check "run --bag of the recorded bag: its 6 frames" "$python" -c "
+import json, sys; r = json.load(open('$work/recorded.json'))
+sys.exit(0 if r['input']['kind'] == 'bag' and len(r['frames']) == 6 else 1)"
+"$anchorlab" record --ros --ros-timeout 30 --out "$work/interrupted.bag" >"$work/interrupted.out" 2>"$work/interrupted.err" &
+record_pid=$!
+play_bag "$work/live.bag"
+for _ in $(seq 100); do grep -q "^anchorlab record: recording$" "$work/interrupted.err" && break; sleep 0.2; done
+sleep 3
+kill -INT "$record_pid"
+wait "$record_pid"
+check "record --ros stops on Ctrl+C with exit 0" [ $? -eq 0 ]
+stop_player
+check "record --ros on Ctrl+C says it stopped" contains "$work/interrupted.out" "ended: stopped"
+check "record --ros on Ctrl+C leaves no .active file" [ ! -e "$work/interrupted.bag.active" ]
+recorded=$(sed -n 's/^recorded \([0-9]*\) frames.*/\1/p' "$work/interrupted.out")
+"$anchorlab" run --bag "$work/interrupted.bag" --no-reasoning --report "$work/interrupted.json" >/dev/null 2>&1
+check "run --bag of the interrupted recording: the frames it recorded" "$python" -c "
+import json, sys; r = json.load(open('$work/interrupted.json'))
+sys.exit(0 if len(r['frames']) == int('${recorded:-0}') >= 1 else 1)"
+"$anchorlab" record --ros --out "$work/no-such-dir/out.bag" >/dev/null 2>"$work/err"
+check "record --ros to an unwritable bag: exit 1" [ $? -eq 1 ]
+check "record --ros to an unwritable bag: one line naming it" sh -c "grep -qF '$work/no-such-dir/out.bag' '$work/err' && [ \$(wc -l <'$work/err') -eq 1 ]"
 kill -INT -- -"$roscore_pid" 2>/dev/null; wait "$roscore_pid" 2>/dev/null
+rm -f "$work/recorded.bag" "$work/interrupted.bag"
 unset ROS_MASTER_URI ROS_IP ROS_HOME ROS_LOG_DIR
 rm -f "$work/live.bag"
 
