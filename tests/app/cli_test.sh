@@ -222,13 +222,16 @@ QT_QPA_PLATFORM=offscreen timeout 120 "$anchorlab" --ros --no-reasoning --screen
   --after 0.1 --export-anchors "$work/live-anchors.json" >"$work/window-ros.out" 2>&1 &
 window_pid=$!
 sleep 6
+# The window itself is timeout's child; its node's namespace carries the window's PID.
+window_app=$(pgrep -P "$window_pid" -x anchorlab)
 # Two subscribers of each 16 MB cloud now (the node and the window): played slower still.
 timeout 60 rosbag play -q -d 2 -r 0.05 "$work/live.bag" >/dev/null 2>&1
 wait "$window_pid"
 check "the window on --ros exits 0 after its screenshot" [ $? -eq 0 ]
 check "the window on --ros saved a PNG" [ -s "$work/live.png" ]
 check "the window on --ros exported the live anchors" validate anchors.schema.json "$work/live-anchors.json"
-check "the window's node went with it" bash -c "! pgrep -f 'anchorlab_window_$window_pid' >/dev/null"
+# [/] keeps pgrep -f from matching the shell that runs it (its command line holds the pattern).
+check "the window's node went with it" sh -c "[ -n '$window_app' ] && ! pgrep -f '[/]anchorlab_window_$window_app' >/dev/null"
 
 # record --ros: the live topics (and /tf_static) to a bag that plays back with the frames
 # recorded; Ctrl+C stops it and keeps what it wrote; a bag that cannot be written is one line
