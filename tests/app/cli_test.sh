@@ -221,13 +221,17 @@ sys.exit(0 if r['input']['kind'] == 'ros' and len(r['frames']) >= 2 and r['summa
 QT_QPA_PLATFORM=offscreen timeout 120 "$anchorlab" --ros --no-reasoning --screenshot "$work/live.png" \
   --after 0.1 --export-anchors "$work/live-anchors.json" >"$work/window-ros.out" 2>&1 &
 window_pid=$!
-sleep 6
 # The window itself is timeout's child; its node's namespace carries the window's PID.
-window_app=$(pgrep -P "$window_pid" -x anchorlab)
-# Two subscribers of each 16 MB cloud now (the node and the window): played slower still.
-timeout 60 rosbag play -q -d 2 -r 0.05 "$work/live.bag" >/dev/null 2>&1
+window_app=
+for _ in $(seq 50); do
+  window_app=$(pgrep -P "$window_pid" -x anchorlab) && break
+  sleep 0.2
+done
+play_bag "$work/live.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
+  /kinect2/qhd/image_depth_rect /kinect2/qhd/camera_info
 wait "$window_pid"
 check "the window on --ros exits 0 after its screenshot" [ $? -eq 0 ]
+stop_player
 check "the window on --ros saved a PNG" [ -s "$work/live.png" ]
 check "the window on --ros exported the live anchors" validate anchors.schema.json "$work/live-anchors.json"
 # [/] keeps pgrep -f from matching the shell that runs it (its command line holds the pattern).
