@@ -178,7 +178,10 @@ int runNode(const QCommandLineParser& parser) {
     annotation.afterFrame(runner.lastFrame().percepts, runner.lastDecision(), last);
     printWarnings(last->warnings);
     last_header.stamp = camera.lastStamp().value_or(::ros::Time());
-    last_header.frame_id = camera.lastFrameId();
+    // Positions are in the parent frame of the camera's /tf_static pose when there is one.
+    last_header.frame_id = last->view && last->view->target_frame != "camera"
+                               ? last->view->target_frame
+                               : camera.lastFrameId();
     link.publish(*last, last_header);
     ++processed;
   }

@@ -27,6 +27,7 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/bag_export.cpp
   anchorlab/ros/ros_topic_source.cpp
   anchorlab/ros/ros_process.cpp
+  anchorlab/ros/camera_pose.cpp
   anchorlab/ros/anchor_markers.cpp
   anchorlab/ros/node_link.cpp
   anchorlab/ros/monitor_link.cpp

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <anchorlab/ros/anchorlab_topics.hpp>
+#include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/kinect2_topics.hpp>
 
@@ -28,12 +30,22 @@ class CameraPublisher {
   /// (Again, after a master restart.)
   void advertise() {
     // The old publications go first, or roscpp would reuse them without telling the master.
-    points_ = color_ = depth_ = info_ = {};
+    points_ = color_ = depth_ = info_ = pose_ = {};
     ::ros::NodeHandle nh;
     points_ = nh.advertise<sensor_msgs::PointCloud2>(topics_.points(), 2);
     color_ = nh.advertise<sensor_msgs::Image>(topics_.color(), 2);
     depth_ = nh.advertise<sensor_msgs::Image>(topics_.depth(), 2);
     info_ = nh.advertise<sensor_msgs::CameraInfo>(topics_.cameraInfo(), 2);
+    // Latched, as a static transform publisher does.
+    pose_ = nh.advertise<tf2_msgs::TFMessage>(Kinect2Topics::kTfStatic, 1, true);
+    if (pose_message_) {
+      pose_.publish(*pose_message_);
+    }
+  }
+  /// Publishes (latched) the pose of `frame`'s camera in its target frame on /tf_static.
+  void publishPose(const sensing::RgbdFrame& frame) {
+    pose_message_ = cameraPoseMessage(frame, ::ros::Time::now(), kFrameId);
+    pose_.publish(*pose_message_);
   }
   /// Whether a subscriber listens on every topic.
   bool connected() const {
@@ -46,7 +58,7 @@ class CameraPublisher {
                      depth_.getNumSubscribers(), info_.getNumSubscribers()});
   }
   void publish(const sensing::RgbdFrame& frame, const ::ros::Time& stamp) {
-    const Kinect2Messages m = toMessages(frame, stamp, "kinect2_rgb_optical_frame");
+    const Kinect2Messages m = toMessages(frame, stamp, kFrameId);
     color_.publish(m.color);
     depth_.publish(m.depth);
     info_.publish(m.info);
@@ -54,8 +66,10 @@ class CameraPublisher {
   }
 
  private:
+  static constexpr const char* kFrameId = "kinect2_rgb_optical_frame";
   Kinect2Topics topics_;
-  ::ros::Publisher points_, color_, depth_, info_;
+  ::ros::Publisher points_, color_, depth_, info_, pose_;
+  std::optional<tf2_msgs::TFMessage> pose_message_;
 };
 
 /// What the node publishes, kept by stamp.

@@ -54,6 +54,10 @@ TEST(AnchorlabNode, MarkersNameTheShellGameAnchorsAndTheNodeOutlivesAMasterResta
   sensing::RgbdFrame frame;
   ::ros::Time stamp;
   std::size_t index = 0;
+  // The camera's pose in the world, latched on /tf_static as a static transform publisher would.
+  ASSERT_TRUE(frames.next(frame));
+  camera.publishPose(frame);
+  frames.rewind();
   while (frames.next(frame) && frame.time_s <= 3.2) {
     if (index++ % 2 == 0) {
       stamp = ::ros::Time(1700000000.0 + frame.time_s);
@@ -69,7 +73,14 @@ TEST(AnchorlabNode, MarkersNameTheShellGameAnchorsAndTheNodeOutlivesAMasterResta
   }
   EXPECT_EQ(ids.count("block-1 (tracked)"), 1u) << "the block under the cup is tracked";
   const nlohmann::json last = listener.snapshot(stamp);
-  EXPECT_EQ(last.at("frame_id"), "kinect2_rgb_optical_frame");
+  // In the world of the camera's /tf_static pose: the block lies on the table (z up, 0 at the
+  // table top).
+  EXPECT_EQ(last.at("frame_id"), "world");
+  for (const nlohmann::json& anchor : last.at("anchors")) {
+    if (anchor.at("state") == "observed") {
+      EXPECT_NEAR(anchor.at("position").at(2).get<double>(), 0.05, 0.1) << anchor.dump();
+    }
+  }
   bool block_tracked = false;
   for (const nlohmann::json& anchor : last.at("anchors")) {
     if (anchor.at("id") == "block-1") {

@@ -7,32 +7,11 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 
 namespace anchorlab::ros {
-namespace {
-
-tf2_msgs::TFMessage cameraPose(const sensing::RgbdFrame& frame, const ::ros::Time& stamp,
-                               const std::string& frame_id) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = frame.target_frame;
-  t.child_frame_id = frame_id;
-  const Eigen::Vector3d p = frame.camera_to_target.translation();
-  const Eigen::Quaterniond q(frame.camera_to_target.rotation());
-  t.transform.translation.x = p.x();
-  t.transform.translation.y = p.y();
-  t.transform.translation.z = p.z();
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
-  tf2_msgs::TFMessage message;
-  message.transforms.push_back(t);
-  return message;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::size_t exportBag(sensing::FrameSource& frames, const std::string& path,
                       const BagExportParams& params) {
@@ -50,7 +29,8 @@ std::size_t exportBag(sensing::FrameSource& frames, const std::string& path,
       // Whole seconds plus a duration: a double of 1.7e9 + t would lose the nanoseconds.
       const ::ros::Time stamp = ::ros::Time(params.start_s, 0) + ::ros::Duration(frame.time_s);
       if (written == 0 && frame.target_frame != "camera") {
-        bag.write(Kinect2Topics::kTfStatic, stamp, cameraPose(frame, stamp, params.frame_id));
+        bag.write(Kinect2Topics::kTfStatic, stamp,
+                  cameraPoseMessage(frame, stamp, params.frame_id));
       }
       const Kinect2Messages messages = toMessages(frame, stamp, params.frame_id);
       bag.write(params.topics.cameraInfo(), stamp, messages.info);

@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/ros_process.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
@@ -42,6 +43,8 @@ struct RosTopicSource::Node {
   std::optional<::ros::Time> last_stamp;
 
   int received = 0;
+  /// The camera's pose, when /tf_static has it.
+  CameraPoses poses;
   std::size_t kept_frames = 2;
   std::size_t dropped = 0;
   std::optional<std::chrono::steady_clock::time_point> last_drop_report;
@@ -102,6 +105,13 @@ struct RosTopicSource::Node {
     subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.color(), 2, on_color));
     subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.depth(), 2, on_depth));
     subscribers.push_back(nh.subscribe<sensor_msgs::CameraInfo>(topics.cameraInfo(), 2, on_info));
+    // Latched: a subscriber gets the pose whenever it comes.
+    const boost::function<void(const tf2_msgs::TFMessage::ConstPtr&)> on_pose =
+        [this](const tf2_msgs::TFMessage::ConstPtr& m) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          addCameraPoses(*m, poses);
+        };
+    subscribers.push_back(nh.subscribe<tf2_msgs::TFMessage>(Kinect2Topics::kTfStatic, 8, on_pose));
     const std::lock_guard<std::mutex> lock(mutex);
     ++subscriptions;
   }
@@ -244,6 +254,8 @@ bool RosTopicSource::next(sensing::RgbdFrame& frame) {
                            name() + ": stamp " + stampText(stamp));
       node_->last_stamp = stamp;
       last_frame_id_ = set.points->header.frame_id;
+      const std::lock_guard<std::mutex> pose_lock(node_->mutex);
+      applyCameraPose(node_->poses, last_frame_id_, frame);
       return true;
     } catch (const InputError& e) {
       warnings_.push_back(std::string(e.what()) + "; frame skipped");

@@ -10,6 +10,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 #include <anchorlab/ros/stamp_synchronizer.hpp>
@@ -22,8 +23,8 @@ struct RosbagSource::Playback {
   rosbag::View::iterator next;
   StampSynchronizer sync;
   std::optional<::ros::Time> first_stamp;
-  /// The camera pose from /tf_static: parent frame and transform, by child frame.
-  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> poses;
+  /// The camera pose from /tf_static.
+  CameraPoses poses;
 };
 
 RosbagSource::RosbagSource(std::string path, Kinect2Topics topics)
@@ -69,14 +70,7 @@ void RosbagSource::rewind() {
   rosbag::View tf(playback_->bag, rosbag::TopicQuery(Kinect2Topics::kTfStatic));
   for (const rosbag::MessageInstance& m : tf) {
     if (const auto message = m.instantiate<tf2_msgs::TFMessage>()) {
-      for (const geometry_msgs::TransformStamped& t : message->transforms) {
-        const auto& q = t.transform.rotation;
-        const auto& p = t.transform.translation;
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
-        pose.translation() = Eigen::Vector3d(p.x, p.y, p.z);
-        playback_->poses[t.child_frame_id] = {t.header.frame_id, pose};
-      }
+      addCameraPoses(*message, playback_->poses);
     }
   }
   playback_->view = std::make_unique<rosbag::View>(
@@ -126,11 +120,7 @@ bool RosbagSource::next(sensing::RgbdFrame& frame) {
       warnings_.push_back(std::string(e.what()) + "; frame skipped");
       continue;
     }
-    const auto pose = p.poses.find(done->points->header.frame_id);
-    if (pose != p.poses.end()) {
-      frame.target_frame = pose->second.first;
-      frame.camera_to_target = pose->second.second;
-    }
+    applyCameraPose(p.poses, done->points->header.frame_id, frame);
     return true;
   }
   return false;
