@@ -80,6 +80,10 @@ TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
   if (HasFatalFailure()) {
     return;
   }
+  // What belongs to the node is not offered here.
+  EXPECT_TRUE(window.windowTitle().contains("monitoring ros:/anchorlab"));
+  EXPECT_FALSE(window.findChild<QAction*>(QStringLiteral("restart_action"))->isEnabled());
+  EXPECT_FALSE(window.findChild<QAction*>(QStringLiteral("step_action"))->isEnabled());
   // The node's snapshot, the camera's images of its stamp and the node's particles.
   const ui::SnapshotPtr live = window.latestSnapshot();
   ASSERT_TRUE(live->view);

@@ -167,6 +167,17 @@ void MainWindow::createActions() {
   toolbar->addSeparator();
   toolbar->addWidget(new QLabel(tr(" Speed ")));
   toolbar->addWidget(speed_box_);
+  if (controller_->isRemote()) {
+    // Monitor mode: the remote node's run, pace and input are its own.
+    setWindowTitle(
+        tr("anchorlab — monitoring %1").arg(QString::fromStdString(controller_->sourceName())));
+    restart_action_->setEnabled(false);
+    speed_box_->setEnabled(false);
+    connect(controller_, &ReplayController::sourceStatus, this, [this](const QString& status) {
+      statusBar()->showMessage(
+          tr("%1: %2").arg(QString::fromStdString(controller_->sourceName()), status), 5000);
+    });
+  }
 }
 
 void MainWindow::createViewMenu() {

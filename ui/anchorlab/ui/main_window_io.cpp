@@ -23,7 +23,7 @@ namespace anchorlab::ui {
 void MainWindow::setSourceFactory(SourceFactory factory, const QStringList& scenario_names) {
   source_factory_ = std::move(factory);
   open_menu_->clear();
-  open_menu_->setEnabled(static_cast<bool>(source_factory_));
+  open_menu_->setEnabled(static_cast<bool>(source_factory_) && !controller_->isRemote());
   SourceRequest last;
   if (lastSource(last)) {
     open_menu_->addAction(tr("Reopen %1").arg(last.value), this,

@@ -124,7 +124,9 @@ void MainWindow::showInViews(const SnapshotPtr& snapshot) {
   pace_label_->setText(pace);
   live_action_->setEnabled(!following_);
   // At the end of the input, stepping forward only makes sense through the history.
-  step_action_->setEnabled(!(finished_ && following_) && error_text_.isEmpty());
+  // Nor live (monitor mode), where the camera sets the pace.
+  step_action_->setEnabled(!((finished_ || controller_->isRemote()) && following_) &&
+                           error_text_.isEmpty());
 }
 
 void MainWindow::showFrame(std::size_t frame) {
