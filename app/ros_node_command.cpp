@@ -17,7 +17,6 @@
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
-#include <anchorlab/pipeline/snapshot_json.hpp>
 #include <anchorlab/ros/node_link.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 
@@ -139,11 +138,10 @@ int runNode(const QCommandLineParser& parser) {
     for (const pipeline::AnnotationRequest& request : link.takeRequests()) {
       const pipeline::AnnotationReply reply = annotation.handle(request, system);
       link.reply(reply);
-      if (reply.snapshot && last) {
-        // The re-decided frame for every other listener too (RViz, other monitors).
-        pipeline::Snapshot redone = pipeline::snapshotFromJson(*reply.snapshot, "annotation");
-        redone.view = last->view;
-        link.publish(redone, last_header);
+      if (reply.snapshot) {
+        // The re-decided frame (with the frame's view) for every other listener too: RViz,
+        // other monitors.
+        link.publish(*reply.snapshot, last_header);
       }
     }
     printWarnings(link.takeWarnings());

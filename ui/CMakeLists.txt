@@ -13,7 +13,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/anchor_palette.cpp
   anchorlab/ui/anchor_trails.cpp
   anchorlab/ui/replay_worker.cpp
-  anchorlab/ui/worker_base.hpp
+  anchorlab/ui/worker_base.cpp
   anchorlab/ui/monitor_worker.cpp
   anchorlab/ui/replay_controller.cpp
   anchorlab/ui/anchor_table_model.cpp

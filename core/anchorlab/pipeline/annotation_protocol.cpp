@@ -77,7 +77,7 @@ json replyJson(const AnnotationReply& reply) {
           {"candidates", std::move(candidates)},
           {"labels", reply.labels ? decisionJson(*reply.labels) : json(nullptr)},
           {"changed", reply.changed},
-          {"snapshot", reply.snapshot ? *reply.snapshot : json(nullptr)},
+          {"snapshot", reply.snapshot ? liveSnapshotJson(*reply.snapshot) : json(nullptr)},
           {"counts",
            {{"decisions", reply.counts.decisions},
             {"labels", reply.counts.labels},
@@ -104,7 +104,8 @@ AnnotationReply replyFromJson(const json& document, const std::string& source) {
     }
     reply.changed = document.at("changed").get<bool>();
     if (!document.at("snapshot").is_null()) {
-      reply.snapshot = document.at("snapshot");
+      reply.snapshot = std::make_shared<const Snapshot>(
+          snapshotFromJson(document.at("snapshot"), source + ": snapshot"));
     }
     const json& counts = document.at("counts");
     reply.counts.decisions = counts.at("decisions").get<std::size_t>();
@@ -156,8 +157,8 @@ AnnotationReply AnnotationServer::handle(const AnnotationRequest& request,
         reply.candidates = session_.candidates(
             request.percept, std::max<std::size_t>(1, request.count), request.window_k_s);
       } else {
-        reply.snapshot = liveSnapshotJson(
-            *session_.decide(system, request.percept, request.shown, request.chosen, request.k_s));
+        reply.snapshot =
+            session_.decide(system, request.percept, request.shown, request.chosen, request.k_s);
         reply.changed = true;
         reply.labels = *session_.newestLabels();
       }
@@ -174,9 +175,7 @@ AnnotationReply AnnotationServer::handle(const AnnotationRequest& request,
                            ? undone
                            : std::optional<learning::Decision>(*session_.newestLabels());
       }
-      if (change.snapshot) {
-        reply.snapshot = liveSnapshotJson(*change.snapshot);
-      }
+      reply.snapshot = change.snapshot;
     }
   } catch (const std::exception& e) {
     reply.ok = false;

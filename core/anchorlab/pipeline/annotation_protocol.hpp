@@ -53,8 +53,9 @@ struct AnnotationReply {
   std::optional<learning::Decision> labels;
   /// undo / redo: whether there was anything to undo or redo.
   bool changed = false;
-  /// decide / undo / redo: the frame's new snapshot, when it changed (as liveSnapshotJson).
-  std::optional<nlohmann::json> snapshot;
+  /// decide / undo / redo: the frame's new snapshot, when it changed; in the document as
+  /// liveSnapshotJson (without particles or images, which the receiver has).
+  std::shared_ptr<const Snapshot> snapshot;
   /// The session's counts after the request, and whether undo / redo can do anything.
   AnnotationSession::Counts counts;
   bool can_undo = false;

@@ -36,8 +36,6 @@ class NodeLink {
   void reply(const pipeline::AnnotationReply& reply);
   /// Requests that did not parse, one line each, since the last call.
   std::vector<std::string> takeWarnings();
-  /// Subscribers of the markers, snapshot topics (for status lines and tests).
-  std::uint32_t snapshotSubscribers() const { return snapshot_.getNumSubscribers(); }
 
  private:
   void onRequest(const std_msgs::String::ConstPtr& message);

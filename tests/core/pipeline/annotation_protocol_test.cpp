@@ -152,7 +152,7 @@ TEST_F(AnnotationProtocolTest, CandidatesDecideUndoRedoTravelAsJson) {
   EXPECT_EQ(decided.labels->candidates[0].label, 0);
   EXPECT_EQ(decided.labels->candidates[0].similarities, candidates.candidates[0].similarities);
   ASSERT_TRUE(decided.snapshot);
-  const Snapshot annotated = snapshotFromJson(*decided.snapshot, "reply");
+  const Snapshot& annotated = *decided.snapshot;
   EXPECT_EQ(annotated.percepts[0].anchor_id, "cup-2");
   EXPECT_EQ(decided.counts.decisions, 1u);
   EXPECT_TRUE(decided.can_undo);
@@ -162,7 +162,7 @@ TEST_F(AnnotationProtocolTest, CandidatesDecideUndoRedoTravelAsJson) {
   EXPECT_TRUE(undone.changed);
   ASSERT_TRUE(undone.labels);  // the labels the monitor removes
   EXPECT_EQ(undone.labels->candidates[0].anchor_id, "cup-1");
-  EXPECT_EQ(snapshotFromJson(*undone.snapshot, "reply").percepts[0].anchor_id, "cup-1");
+  EXPECT_EQ(undone.snapshot->percepts[0].anchor_id, "cup-1");
   EXPECT_EQ(undone.counts.decisions, 0u);
   EXPECT_TRUE(undone.can_redo);
 
@@ -170,7 +170,7 @@ TEST_F(AnnotationProtocolTest, CandidatesDecideUndoRedoTravelAsJson) {
   const AnnotationReply redone = ask(server, system, request);
   EXPECT_TRUE(redone.changed);
   ASSERT_TRUE(redone.labels);
-  EXPECT_EQ(snapshotFromJson(*redone.snapshot, "reply").percepts[0].anchor_id, "cup-2");
+  EXPECT_EQ(redone.snapshot->percepts[0].anchor_id, "cup-2");
 
   request.op = "redo";
   EXPECT_FALSE(ask(server, system, request).changed);

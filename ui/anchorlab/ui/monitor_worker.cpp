@@ -1,8 +1,6 @@
-#include <cmath>
 #include <exception>
 #include <utility>
 
-#include <anchorlab/pipeline/snapshot_json.hpp>
 #include <anchorlab/ui/monitor_worker.hpp>
 
 namespace anchorlab::ui {
@@ -30,16 +28,7 @@ void MonitorWorker::poll() {
   }
   for (SnapshotPtr& snapshot : remote_->takeSnapshots()) {
     newest_ = snapshot;
-    QString uncertain;
-    if (stop_at_uncertain_ && playing_) {
-      double closest = uncertain_margin_;
-      for (const anchoring::AnchoringEvent& event : snapshot->events) {
-        if (event.pair && std::abs(event.pair->score) < closest) {
-          closest = std::abs(event.pair->score);
-          uncertain = QString::fromStdString(event.percept_id);
-        }
-      }
-    }
+    const QString uncertain = playing_ ? uncertainPercept(snapshot->events) : QString();
     const std::size_t frame = snapshot->frame;
     emit snapshotMade(generation_, std::move(snapshot));
     if (!uncertain.isEmpty()) {
@@ -159,9 +148,8 @@ void MonitorWorker::requestCandidates(std::size_t frame, const QString& percept_
   }
 }
 
-SnapshotPtr MonitorWorker::withViewOf(const nlohmann::json& document) const {
-  auto snapshot = std::make_shared<pipeline::Snapshot>(
-      pipeline::snapshotFromJson(document, remote_->name() + " reply"));
+SnapshotPtr MonitorWorker::withViewOf(const SnapshotPtr& redecided) const {
+  auto snapshot = std::make_shared<pipeline::Snapshot>(*redecided);
   if (newest_ && newest_->frame == snapshot->frame) {
     // The images are the frame's own; beliefs are kept by a re-decision, so are the particles.
     snapshot->view = newest_->view;
@@ -176,7 +164,30 @@ SnapshotPtr MonitorWorker::withViewOf(const nlohmann::json& document) const {
   return snapshot;
 }
 
-void MonitorWorker::reportCounts(const pipeline::AnnotationReply& reply) {
+void MonitorWorker::mirror(const pipeline::AnnotationReply& reply) {
+  try {
+    if (reply.changed && reply.op == "undo") {
+      // The node undid its newest decision: so do we, in the same order.
+      if (!decision_ids_.empty()) {
+        if (decision_ids_.back() != 0) {
+          store_->removeDecision(decision_ids_.back());
+        }
+        decision_ids_.pop_back();
+      }
+    } else if (reply.changed && reply.labels) {
+      // decide or redo: the labels are stored here, under this window's annotator.
+      learning::Decision labels = *reply.labels;
+      labels.annotator = params_.annotator;
+      labels.session = params_.session;
+      // No anchor to compare with is an acquire without labels, as in AnnotationSession.
+      decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
+    }
+    if (reply.snapshot) {
+      emit frameAnnotated(generation_, withViewOf(reply.snapshot));
+    }
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
   emit annotationCountsChanged(reply.counts, reply.can_undo, reply.can_redo);
 }
 
@@ -193,92 +204,32 @@ void MonitorWorker::annotate(std::size_t frame, const QString& percept_id,
   request.shown = shown;
   request.chosen = chosen;
   request.k_s = k_s;
-  const std::optional<pipeline::AnnotationReply> reply = ask(request);
-  if (!reply || !reply->labels) {
+  if (const std::optional<pipeline::AnnotationReply> reply = ask(request)) {
+    mirror(*reply);
+  }
+}
+
+void MonitorWorker::changeOnNode(const char* op) {
+  if (!store_) {
     return;
   }
-  try {
-    learning::Decision labels = *reply->labels;
-    labels.annotator = params_.annotator;
-    labels.session = params_.session;
-    // No anchor to compare with is an acquire without labels, as in AnnotationSession.
-    decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
-    if (reply->snapshot) {
-      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
-    }
-  } catch (const std::exception& e) {
-    emit annotationFailed(QString::fromUtf8(e.what()));
+  pipeline::AnnotationRequest request;
+  request.op = op;
+  if (const std::optional<pipeline::AnnotationReply> reply = ask(request)) {
+    mirror(*reply);
   }
-  reportCounts(*reply);
 }
 
 void MonitorWorker::undoAnnotation() {
-  if (!store_) {
-    return;
-  }
-  pipeline::AnnotationRequest request;
-  request.op = "undo";
-  const std::optional<pipeline::AnnotationReply> reply = ask(request);
-  if (!reply) {
-    return;
-  }
-  try {
-    if (reply->changed && !decision_ids_.empty()) {
-      if (decision_ids_.back() != 0) {
-        store_->removeDecision(decision_ids_.back());
-      }
-      decision_ids_.pop_back();
-    }
-    if (reply->snapshot) {
-      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
-    }
-  } catch (const std::exception& e) {
-    emit annotationFailed(QString::fromUtf8(e.what()));
-  }
-  reportCounts(*reply);
+  changeOnNode("undo");
 }
 
 void MonitorWorker::redoAnnotation() {
-  if (!store_) {
-    return;
-  }
-  pipeline::AnnotationRequest request;
-  request.op = "redo";
-  const std::optional<pipeline::AnnotationReply> reply = ask(request);
-  if (!reply) {
-    return;
-  }
-  try {
-    if (reply->changed && reply->labels) {
-      learning::Decision labels = *reply->labels;
-      labels.annotator = params_.annotator;
-      labels.session = params_.session;
-      decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
-    }
-    if (reply->snapshot) {
-      emit frameAnnotated(generation_, withViewOf(*reply->snapshot));
-    }
-  } catch (const std::exception& e) {
-    emit annotationFailed(QString::fromUtf8(e.what()));
-  }
-  reportCounts(*reply);
+  changeOnNode("redo");
 }
 
-void MonitorWorker::setStopAtUncertain(bool on, double margin) {
-  stop_at_uncertain_ = on;
-  uncertain_margin_ = margin;
-}
-
-void MonitorWorker::withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) {
-  if (!store_) {
-    emit labelStoreMessage(tr("Open a label store first (Annotate ▸ Label store…)"), true);
-    return;
-  }
-  try {
-    emit labelStoreMessage(QString::fromStdString(task(*store_)), false);
-  } catch (const std::exception& e) {
-    emit labelStoreMessage(QString::fromUtf8(e.what()), true);
-  }
+learning::LabelStore* MonitorWorker::labelStore() {
+  return store_ ? &*store_ : nullptr;
 }
 
 }  // namespace anchorlab::ui

@@ -51,8 +51,9 @@ class MonitorWorker : public WorkerBase {
                 const std::optional<std::string>& chosen, double k_s) override;
   void undoAnnotation() override;
   void redoAnnotation() override;
-  void setStopAtUncertain(bool on, double margin) override;
-  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) override;
+
+ protected:
+  learning::LabelStore* labelStore() override;
 
  private:
   /// Takes the snapshots that came, and says when the remote status changes.
@@ -60,9 +61,13 @@ class MonitorWorker : public WorkerBase {
   /// Sends `request`; the reply, or null with annotationFailed.
   std::optional<pipeline::AnnotationReply> ask(pipeline::AnnotationRequest request,
                                                double timeout_s = kReplyTimeoutS);
-  /// The reply's snapshot with the images and particles of the snapshot it re-decides.
-  SnapshotPtr withViewOf(const nlohmann::json& document) const;
-  void reportCounts(const pipeline::AnnotationReply& reply);
+  /// The re-decided snapshot with the images and particles of the snapshot it replaces.
+  SnapshotPtr withViewOf(const SnapshotPtr& redecided) const;
+  /// Mirrors what a decide, undo or redo did on the node: the labels stored or removed here,
+  /// the re-decided frame shown, the counts.
+  void mirror(const pipeline::AnnotationReply& reply);
+  /// Undo or redo (`op`) on the node, mirrored.
+  void changeOnNode(const char* op);
   bool hasStore();
 
   std::unique_ptr<pipeline::RemoteAnchoring> remote_;
@@ -76,8 +81,6 @@ class MonitorWorker : public WorkerBase {
   QString status_;
   quint64 generation_ = 0;
   bool playing_ = true;
-  bool stop_at_uncertain_ = false;
-  double uncertain_margin_ = 0.25;
 };
 
 }  // namespace anchorlab::ui

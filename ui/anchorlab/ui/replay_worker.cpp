@@ -153,9 +153,7 @@ bool ReplayWorker::processOne() {
     if (annotation_) {
       annotation_->afterFrame(runner_->lastFrame().percepts, runner_->lastDecision(), snapshot);
     }
-    if (stop_at_uncertain_) {
-      uncertain = uncertainPercept(runner_->lastDecision());
-    }
+    uncertain = uncertainPercept(runner_->lastDecision().events);
     emit snapshotMade(generation_, std::move(snapshot));
     answerQuery();
   } catch (const std::exception& error) {
@@ -178,19 +176,6 @@ bool ReplayWorker::processOne() {
     return false;
   }
   return true;
-}
-
-QString ReplayWorker::uncertainPercept(const anchoring::FrameDecision& decision) const {
-  QString closest;
-  double closest_margin = uncertain_margin_;
-  for (const anchoring::AnchoringEvent& event : decision.events) {
-    // Each acquire / re-acquire carries its pair: the chosen one, or the best one rejected.
-    if (event.pair && std::abs(event.pair->score) < closest_margin) {
-      closest_margin = std::abs(event.pair->score);
-      closest = QString::fromStdString(event.percept_id);
-    }
-  }
-  return closest;
 }
 
 void ReplayWorker::answerQuery() {
@@ -305,21 +290,8 @@ void ReplayWorker::changeAnnotation(pipeline::AnnotationSession::Change (
   reportCounts();
 }
 
-void ReplayWorker::setStopAtUncertain(bool on, double margin) {
-  stop_at_uncertain_ = on;
-  uncertain_margin_ = margin;
-}
-
-void ReplayWorker::withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) {
-  if (!annotation_) {
-    emit labelStoreMessage(tr("Open a label store first (Annotate ▸ Label store…)"), true);
-    return;
-  }
-  try {
-    emit labelStoreMessage(QString::fromStdString(task(annotation_->store())), false);
-  } catch (const std::exception& e) {
-    emit labelStoreMessage(QString::fromUtf8(e.what()), true);
-  }
+learning::LabelStore* ReplayWorker::labelStore() {
+  return annotation_ ? &annotation_->store() : nullptr;
 }
 
 void ReplayWorker::reportCounts() {

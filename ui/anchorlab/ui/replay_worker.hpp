@@ -54,8 +54,9 @@ class ReplayWorker : public WorkerBase {
                 const std::optional<std::string>& chosen, double k_s) override;
   void undoAnnotation() override;
   void redoAnnotation() override;
-  void setStopAtUncertain(bool on, double margin) override;
-  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) override;
+
+ protected:
+  learning::LabelStore* labelStore() override;
 
  private:
   void resetSystem();
@@ -71,9 +72,6 @@ class ReplayWorker : public WorkerBase {
       anchoring::AnchoringSystem&));
   /// False (with annotationFailed) when there is no store or `frame` is not the newest.
   bool canAnnotate(std::size_t frame);
-  /// The percept of the newest frame whose best pair scored within the margin of the decision
-  /// boundary, the closest one; empty if none.
-  QString uncertainPercept(const anchoring::FrameDecision& decision) const;
 
   std::unique_ptr<pipeline::PerceptSource> source_;
   anchoring::AnchoringSystem::Params params_;
@@ -91,8 +89,6 @@ class ReplayWorker : public WorkerBase {
   ReasonerFactory reasoner_factory_;
   QString query_;
   bool reasoner_pending_ = false;
-  bool stop_at_uncertain_ = false;
-  double uncertain_margin_ = 0.25;
 };
 
 }  // namespace anchorlab::ui

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <QObject>
 #include <QString>
@@ -46,10 +47,12 @@ class WorkerBase : public QObject {
                         const std::optional<std::string>& chosen, double k_s) = 0;
   virtual void undoAnnotation() = 0;
   virtual void redoAnnotation() = 0;
-  virtual void setStopAtUncertain(bool on, double margin) = 0;
+  /// While playing, stop at each frame with a pair whose score is within `margin` of the
+  /// decision boundary.
+  void setStopAtUncertain(bool on, double margin);
   /// Runs `task` on the open label store; its result (or the error) comes as
   /// labelStoreMessage.
-  virtual void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task) = 0;
+  void withLabelStore(const std::function<std::string(learning::LabelStore&)>& task);
 
  signals:
   void snapshotMade(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
@@ -68,6 +71,17 @@ class WorkerBase : public QObject {
   void labelStoreMessage(QString message, bool error);
   /// What a remote source waits for ("waiting for /anchorlab/snapshot"), or "receiving".
   void statusChanged(QString status);
+
+ protected:
+  /// The label store annotation writes to; null before one is open.
+  virtual learning::LabelStore* labelStore() = 0;
+  /// With stop-at-uncertain on: the percept of `events` whose pair scored closest to the
+  /// decision boundary, within the margin; empty if none (or the stop is off).
+  QString uncertainPercept(const std::vector<anchoring::AnchoringEvent>& events) const;
+
+ private:
+  bool stop_at_uncertain_ = false;
+  double uncertain_margin_ = 0.25;
 };
 
 }  // namespace anchorlab::ui
