@@ -18,11 +18,12 @@
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "app_options.hpp"
+#include "ros_topic_options.hpp"
 
 namespace anchorlab::app {
-namespace {
 
-ros::Kinect2Topics topicsFrom(const QCommandLineParser& parser, const std::string& resolution) {
+ros::Kinect2Topics kinect2TopicsFrom(const QCommandLineParser& parser,
+                                     const std::string& resolution) {
   ros::Kinect2Topics topics;
   topics.base = parser.value("kinect2-base").toStdString();
   topics.resolution =
@@ -30,6 +31,17 @@ ros::Kinect2Topics topicsFrom(const QCommandLineParser& parser, const std::strin
   topics.check();
   return topics;
 }
+
+ros::AnchorlabTopics nodeTopicsFrom(const std::string& ns) {
+  if (ns.empty() || ns.front() != '/') {
+    throw InputError("--namespace: expected a name starting with '/', got '" + ns + "'");
+  }
+  ros::AnchorlabTopics topics;
+  topics.ns = ns;
+  return topics;
+}
+
+namespace {
 
 double rosTimeoutFrom(const QCommandLineParser& parser) {
   bool ok = false;
@@ -98,7 +110,7 @@ void addRosOptions(QCommandLineParser& parser) {
 }
 
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser) {
-  auto source = std::make_unique<ros::RosTopicSource>(topicsFrom(parser, "qhd"));
+  auto source = std::make_unique<ros::RosTopicSource>(kinect2TopicsFrom(parser, "qhd"));
   source->setTimeout(rosTimeoutFrom(parser));
   return source;
 }
@@ -106,7 +118,7 @@ std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser
 int recordRosBag(const QCommandLineParser& parser, std::optional<std::size_t> frames,
                  std::optional<double> duration_s) {
   ros::BagRecorderParams params;
-  params.topics = topicsFrom(parser, "qhd");
+  params.topics = kinect2TopicsFrom(parser, "qhd");
   params.timeout_s = rosTimeoutFrom(parser);
   params.max_frames = frames.value_or(0);
   params.max_duration_s = duration_s.value_or(0.0);
@@ -139,17 +151,12 @@ int recordRosBag(const QCommandLineParser& parser, std::optional<std::size_t> fr
 
 std::unique_ptr<sensing::FrameSource> bagFramesAt(const std::string& path,
                                                   const QCommandLineParser& parser) {
-  return std::make_unique<ros::RosbagSource>(path, topicsFrom(parser, "qhd"));
+  return std::make_unique<ros::RosbagSource>(path, kinect2TopicsFrom(parser, "qhd"));
 }
 
 std::unique_ptr<pipeline::RemoteAnchoring> monitorLink(const QCommandLineParser& parser,
                                                        const std::string& ns) {
-  ros::AnchorlabTopics node;
-  node.ns = ns;
-  if (node.ns.empty() || node.ns.front() != '/') {
-    throw InputError("--namespace: expected a name starting with '/', got '" + node.ns + "'");
-  }
-  return std::make_unique<ros::MonitorLink>(node, topicsFrom(parser, "qhd"));
+  return std::make_unique<ros::MonitorLink>(nodeTopicsFrom(ns), kinect2TopicsFrom(parser, "qhd"));
 }
 
 int exportCommand(const QStringList& arguments) {
@@ -180,7 +187,7 @@ int exportCommand(const QStringList& arguments) {
     const std::optional<std::uint64_t> seed = seedFrom(parser);
     sim::Scenario scenario = sim::resolveScenario(parser.value("scenario").toStdString());
     ros::BagExportParams params;
-    params.topics = topicsFrom(parser, scenario.camera_preset);
+    params.topics = kinect2TopicsFrom(parser, scenario.camera_preset);
     params.compress = !parser.isSet("uncompressed");
     if (parser.isSet("frames")) {
       bool ok = false;

@@ -24,6 +24,7 @@
 #include "perception_inputs.hpp"
 #include "reasoning_inputs.hpp"
 #include "ros_inputs.hpp"
+#include "ros_topic_options.hpp"
 
 namespace anchorlab::app {
 namespace {
@@ -49,16 +50,8 @@ struct NodeOptions {
 
 NodeOptions nodeOptionsFrom(const QCommandLineParser& parser) {
   NodeOptions options;
-  options.camera.base = parser.value("kinect2-base").toStdString();
-  if (parser.isSet("resolution")) {
-    options.camera.resolution = parser.value("resolution").toStdString();
-  }
-  options.camera.check();
-  options.topics.ns = parser.value("namespace").toStdString();
-  if (options.topics.ns.empty() || options.topics.ns.front() != '/') {
-    throw InputError("--namespace: expected a name starting with '/', got '" + options.topics.ns +
-                     "'");
-  }
+  options.camera = kinect2TopicsFrom(parser, "qhd");
+  options.topics = nodeTopicsFrom(parser.value("namespace").toStdString());
   if (parser.isSet("ros-timeout")) {
     bool ok = false;
     options.idle_exit_s = parser.value("ros-timeout").toDouble(&ok);

@@ -198,16 +198,13 @@ struct BagRecorder::Node {
 
   /// Twice a second: is the master there? Subscribes when it (re)appears; says what is missing.
   void watch() {
-    bool master_up = false;
-    while (!stopping) {
-      const bool up = ::ros::master::check();
-      if (up && !master_up) {
-        subscribe();
-      }
-      master_up = up;
-      {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!closing) {
+    watchMaster(
+        stopping, [this] { subscribe(); },
+        [this](bool up) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (closing) {
+            return;
+          }
           if (!up) {
             status = "waiting for the ROS master at " + ::ros::master::getURI();
           } else if (subscribers.empty() || subscribers.front().getNumPublishers() == 0) {
@@ -216,12 +213,7 @@ struct BagRecorder::Node {
             status =
                 frames == 0 ? "waiting for a complete frame on " + topics.points() : "recording";
           }
-        }
-      }
-      for (int i = 0; i < 5 && !stopping; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
-    }
+        });
   }
 
   /// Ends the threads and closes the bag: writes what is held unless a frame limit ended it,

@@ -119,28 +119,19 @@ struct RosTopicSource::Node {
   /// Twice a second: is the master there? Subscribes when it (re)appears, so a restarted
   /// master learns of this node again; says what is missing.
   void watch() {
-    bool master_up = false;
-    while (!stopping) {
-      const bool up = ::ros::master::check();
-      if (up && !master_up) {
-        subscribe();
-      }
-      master_up = up;
-      {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!up) {
-          status = "waiting for the ROS master at " + ::ros::master::getURI();
-        } else if (ready.empty() && status != "receiving") {
-          status = subscribers.empty() || subscribers.front().getNumPublishers() == 0
-                       ? "waiting for " + topics.points() + " (no publisher)"
-                       : "waiting for a complete frame on " + topics.points() + " (" +
-                             std::to_string(received) + " messages)";
-        }
-      }
-      for (int i = 0; i < 5 && !stopping; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
-    }
+    watchMaster(
+        stopping, [this] { subscribe(); },
+        [this](bool up) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (!up) {
+            status = "waiting for the ROS master at " + ::ros::master::getURI();
+          } else if (ready.empty() && status != "receiving") {
+            status = subscribers.empty() || subscribers.front().getNumPublishers() == 0
+                         ? "waiting for " + topics.points() + " (no publisher)"
+                         : "waiting for a complete frame on " + topics.points() + " (" +
+                               std::to_string(received) + " messages)";
+          }
+        });
   }
 };
 
