@@ -198,6 +198,7 @@ std::shared_ptr<const Snapshot> AnnotationSession::recommit(
   snapshot->reasoner = snapshot_->reasoner;
   snapshot->warnings = snapshot_->warnings;
   snapshot->truth_holders = snapshot_->truth_holders;
+  snapshot->truth_visibility = snapshot_->truth_visibility;
   snapshot->view = snapshot_->view;
   snapshot->stage_ms = snapshot_->stage_ms;
   for (const anchoring::AnchoringEvent& event : snapshot_->events) {

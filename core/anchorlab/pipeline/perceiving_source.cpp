@@ -34,6 +34,11 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     frame.time_s = rgbd.time_s;
     frame.percepts = result.percepts;
     frame.truth_holders = rgbd.truth.holders;
+    frame.truth_visibility.clear();
+    for (std::size_t i = 0; i < rgbd.truth.object_ids.size(); ++i) {
+      frame.truth_visibility[rgbd.truth.object_ids[i]] =
+          i < rgbd.truth.visible_fraction.size() ? rgbd.truth.visible_fraction[i] : 0.0;
+    }
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
     frame.view.reset();

@@ -18,6 +18,10 @@ struct PerceptFrame {
   /// Where the input knows it (the simulator): objects inside a cup or carried in a hand,
   /// object id → the cup's or hand's id.
   std::map<std::string, std::string> truth_holders;
+  /// Where the input knows it (the simulator): every object in the scene with the fraction of
+  /// its silhouette in view (visible pixels / pixels of its unoccluded silhouette, 0 hidden,
+  /// 1 fully in view), object id → fraction. Empty without ground truth.
+  std::map<std::string, double> truth_visibility;
   /// The images, cloud and outlines of the frame, when the source was asked for them
   /// (PerceptSource::setFrameViews); null otherwise.
   std::shared_ptr<const FrameView> view;

@@ -38,6 +38,11 @@ bool ScenarioSource::next(PerceptFrame& frame) {
       oracle_.segment(*last_render_, scene, time_s, player_.seed(), next_, class_labels_);
   frame.stage_ms.emplace_back("oracle", msSince(start));
   frame.truth_holders = sim::truthHolders(player_, time_s);
+  frame.truth_visibility.clear();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    frame.truth_visibility[scene.objects[i].id] =
+        i < last_render_->visible_fraction.size() ? last_render_->visible_fraction[i] : 0.0;
+  }
   frame.view.reset();
   if (frame_views_) {
     auto view =

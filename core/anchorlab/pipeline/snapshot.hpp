@@ -62,6 +62,9 @@ struct Snapshot {
   std::vector<std::string> warnings;
   /// Where the input knows it: objects inside a cup or carried in a hand, object id → holder.
   std::map<std::string, std::string> truth_holders;
+  /// Where the input knows it: each ground-truth object's visible fraction of its silhouette
+  /// in this frame (PerceptFrame::truth_visibility).
+  std::map<std::string, double> truth_visibility;
   /// The frame's images, cloud and outlines (outlines in `percepts` order) when the source
   /// made them; null otherwise.
   std::shared_ptr<const FrameView> view;
