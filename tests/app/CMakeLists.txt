@@ -8,11 +8,15 @@ if(NOT ANCHORLAB_PYTHON3)
   find_program(ANCHORLAB_PYTHON3 python3 REQUIRED)
 endif()
 
-add_test(NAME app_cli
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
-          $<TARGET_FILE:anchorlab> $<TARGET_FILE:anchorlab_make_test_models>
-          ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
-set_tests_properties(app_cli PROPERTIES LABELS "app" TIMEOUT 600)
+# The command line as a user runs it, in four scripts that run in parallel (tests/app/cli_*.sh,
+# sharing cli_support.sh), so one slow step fails only its own part and says which.
+foreach(part basics learning ros perception)
+  add_test(NAME app_cli_${part}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_${part}_test.sh
+            $<TARGET_FILE:anchorlab> $<TARGET_FILE:anchorlab_make_test_models>
+            ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(app_cli_${part} PROPERTIES LABELS "app" TIMEOUT 600)
+endforeach()
 
 add_test(NAME schemas_validate_shipped_files
   COMMAND ${ANCHORLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py
