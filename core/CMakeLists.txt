@@ -120,6 +120,8 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/annotation_session.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/pipeline/hidden_object_log.cpp
+  anchorlab/pipeline/min_cost_assignment.cpp
+  anchorlab/pipeline/tracking_metrics.cpp
   anchorlab/sim/scene.cpp
   anchorlab/sim/camera.cpp
   anchorlab/sim/ray_geometry.cpp

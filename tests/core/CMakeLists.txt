@@ -14,6 +14,8 @@ add_executable(anchorlab_core_tests
   learning/label_store_kill_test.cpp
   pipeline/percept_sequence_test.cpp
   pipeline/run_report_test.cpp
+  pipeline/tracking_metrics_test.cpp
+  pipeline/min_cost_assignment_test.cpp
   pipeline/matcher_choice_test.cpp
   pipeline/annotation_session_test.cpp
   pipeline/annotation_protocol_test.cpp
