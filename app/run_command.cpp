@@ -8,6 +8,7 @@
 
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/pipeline/mot_export.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
 #include <anchorlab/pipeline/run_report.hpp>
 
@@ -28,6 +29,15 @@ int runCommand(const QStringList& arguments) {
   addCommonOptions(parser);
   addReasoningOptions(parser);
   parser.addOption({"report", "Write the run report (JSON) to FILE.", "FILE"});
+  parser.addOption({"mot",
+                    "Write the hypotheses in MOTChallenge text format to FILE (one line per "
+                    "percept: frame,id,bb_left,bb_top,bb_width,bb_height,conf,x,y,z) and the "
+                    "anchor of each id to FILE.ids.csv. Turns on the frame views for the boxes.",
+                    "FILE"});
+  parser.addOption({"mot-truth",
+                    "Write the ground truth in the same format to FILE (id = the object's index "
+                    "in the sorted truth ids + 1) and the object of each id to FILE.ids.csv.",
+                    "FILE"});
   parser.addOption({"query",
                     "Ask the reasoner GOAL (e.g. 'under(block-1, C)'; anchor ids may be written "
                     "bare) at --query-at and print every answer with its probability. "
@@ -60,6 +70,12 @@ int runCommand(const QStringList& arguments) {
       throw InputError("--query-at needs a --query");
     }
     const CommonInputs inputs = loadCommonInputs(parser);
+    if (parser.isSet("mot-truth") && inputs.source->truthIds().empty()) {
+      throw InputError("--mot-truth: " + inputs.source->name() + " has no ground truth");
+    }
+    // The boxes of the hypotheses are the percepts' outline boxes, which only the frame views
+    // carry; they cost a few milliseconds a frame, so only a run that exports pays for them.
+    inputs.source->setFrameViews(parser.isSet("mot"));
     const std::shared_ptr<pipeline::Reasoner> reasoner =
         reasonerFrom(parser, inputs.params.reasoning);
     if (!goals.isEmpty() && !reasoner) {
@@ -69,6 +85,7 @@ int runCommand(const QStringList& arguments) {
     pipeline::ReplayRunner runner(*inputs.source, system);
     runner.setReasoner(reasoner);
     pipeline::RunReportBuilder report(*inputs.source);
+    pipeline::MotExport mot(inputs.source->truthIds());
     QueryPrinter queries(goals, query_at);
     std::string reasoner_status = runner.reasoner() ? runner.reasoner()->description() : "none";
     double last_time_s = 0.0;
@@ -78,6 +95,7 @@ int runCommand(const QStringList& arguments) {
         std::fprintf(stderr, "anchorlab: warning: %s\n", warning.c_str());
       }
       report.addFrame(*snapshot);
+      mot.addFrame(*snapshot);
       queries.afterFrame(runner, snapshot->time_s);
       reasoner_status = snapshot->reasoner;
       last_time_s = snapshot->time_s;
@@ -91,6 +109,18 @@ int runCommand(const QStringList& arguments) {
       const std::string path = parser.value("report").toStdString();
       writeFileAtomically(path, report.report().dump(1) + "\n");
       std::printf("report: %s\n", path.c_str());
+    }
+    if (parser.isSet("mot")) {
+      const std::string path = parser.value("mot").toStdString();
+      writeFileAtomically(path, mot.hypotheses());
+      writeFileAtomically(path + ".ids.csv", mot.trackIds());
+      std::printf("mot: %s (ids: %s.ids.csv)\n", path.c_str(), path.c_str());
+    }
+    if (parser.isSet("mot-truth")) {
+      const std::string path = parser.value("mot-truth").toStdString();
+      writeFileAtomically(path, mot.truth());
+      writeFileAtomically(path + ".ids.csv", mot.truthIds());
+      std::printf("mot truth: %s (ids: %s.ids.csv)\n", path.c_str(), path.c_str());
     }
     return queries.failed() ? 1 : 0;
   } catch (const std::exception& e) {

@@ -122,6 +122,8 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/hidden_object_log.cpp
   anchorlab/pipeline/min_cost_assignment.cpp
   anchorlab/pipeline/tracking_metrics.cpp
+  anchorlab/pipeline/truth_region.cpp
+  anchorlab/pipeline/mot_export.cpp
   anchorlab/sim/scene.cpp
   anchorlab/sim/camera.cpp
   anchorlab/sim/ray_geometry.cpp

@@ -199,6 +199,7 @@ std::shared_ptr<const Snapshot> AnnotationSession::recommit(
   snapshot->warnings = snapshot_->warnings;
   snapshot->truth_holders = snapshot_->truth_holders;
   snapshot->truth_visibility = snapshot_->truth_visibility;
+  snapshot->truth_regions = snapshot_->truth_regions;
   snapshot->view = snapshot_->view;
   snapshot->stage_ms = snapshot_->stage_ms;
   for (const anchoring::AnchoringEvent& event : snapshot_->events) {

@@ -39,6 +39,8 @@ bool PerceivingSource::next(PerceptFrame& frame) {
       frame.truth_visibility[rgbd.truth.object_ids[i]] =
           i < rgbd.truth.visible_fraction.size() ? rgbd.truth.visible_fraction[i] : 0.0;
     }
+    frame.truth_regions = truthRegions(rgbd.truth.instance, rgbd.points, rgbd.camera_to_target,
+                                       rgbd.truth.object_ids);
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
     frame.view.reset();

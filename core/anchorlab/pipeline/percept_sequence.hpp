@@ -8,6 +8,7 @@
 
 #include <anchorlab/anchoring/percept.hpp>
 #include <anchorlab/pipeline/frame_view.hpp>
+#include <anchorlab/pipeline/truth_region.hpp>
 
 namespace anchorlab::pipeline {
 
@@ -22,6 +23,9 @@ struct PerceptFrame {
   /// its silhouette in view (visible pixels / pixels of its unoccluded silhouette, 0 hidden,
   /// 1 fully in view), object id → fraction. Empty without ground truth.
   std::map<std::string, double> truth_visibility;
+  /// Where the input knows it (the simulator): the image box and centre of every object with a
+  /// visible pixel, object id → region. Empty without ground truth.
+  std::map<std::string, TruthRegion> truth_regions;
   /// The images, cloud and outlines of the frame, when the source was asked for them
   /// (PerceptSource::setFrameViews); null otherwise.
   std::shared_ptr<const FrameView> view;

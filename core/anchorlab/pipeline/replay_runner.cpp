@@ -96,6 +96,7 @@ std::shared_ptr<const Snapshot> ReplayRunner::process(PerceptFrame next, std::si
   snapshot->events.insert(snapshot->events.end(), track_events.begin(), track_events.end());
   snapshot->truth_holders = frame.truth_holders;
   snapshot->truth_visibility = frame.truth_visibility;
+  snapshot->truth_regions = frame.truth_regions;
   snapshot->view = frame.view;
   snapshot->stage_ms = frame.stage_ms;
   snapshot->stage_ms.emplace_back("anchoring", anchoring_ms);

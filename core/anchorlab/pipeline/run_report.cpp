@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include <anchorlab/common/version.hpp>
@@ -9,12 +10,42 @@ namespace anchorlab::pipeline {
 
 using nlohmann::json;
 
-RunReportBuilder::RunReportBuilder(const PerceptSource& source)
+namespace {
+
+json trackingJson(const TrackingResult& r, const TrackingMetrics::Params& params) {
+  return {{"min_visible_fraction", params.min_visible_fraction},
+          {"frames", r.frames},
+          {"ground_truth", r.ground_truth},
+          {"hypotheses", r.hypotheses},
+          {"matches", r.matches},
+          {"misses", r.misses},
+          {"false_positives", r.false_positives},
+          {"id_switches", r.id_switches},
+          {"fragmentations", r.fragmentations},
+          {"mota", r.mota},
+          {"idtp", r.idtp},
+          {"idfp", r.idfp},
+          {"idfn", r.idfn},
+          {"idp", r.idp},
+          {"idr", r.idr},
+          {"idf1", r.idf1},
+          {"truth_trajectories", r.truth_trajectories},
+          {"track_trajectories", r.track_trajectories},
+          {"mostly_tracked", r.mostly_tracked},
+          {"partially_tracked", r.partially_tracked},
+          {"mostly_lost", r.mostly_lost},
+          {"track_of_truth", r.track_of_truth}};
+}
+
+}  // namespace
+
+RunReportBuilder::RunReportBuilder(const PerceptSource& source, TrackingMetrics::Params tracking)
     : input_kind_(source.kind()),
       input_perception_(source.perception()),
       input_name_(source.name()),
       input_frames_(source.frameCount()),
-      truth_ids_(source.truthIds()) {
+      truth_ids_(source.truthIds()),
+      tracking_(tracking) {
   summary_.truth_objects = truth_ids_.size();
 }
 
@@ -22,6 +53,9 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
   matcher_ = snapshot.matcher;
   reasoner_ = snapshot.reasoner;
   hidden_.addFrame(snapshot);
+  if (!truth_ids_.empty()) {
+    tracking_.addFrame(snapshot);
+  }
   for (const PerceptOutcome& outcome : snapshot.percepts) {
     ++summary_.percepts;
     if (!outcome.truth_id) {
@@ -74,6 +108,9 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
 RunSummary RunReportBuilder::summary() const {
   RunSummary summary = summary_;
   summary.hidden_spells = hidden_.spells();
+  if (!truth_ids_.empty()) {
+    summary.tracking = tracking_.result();
+  }
   return summary;
 }
 
@@ -92,6 +129,9 @@ json RunReportBuilder::report() const {
                   {"spurious_acquisitions", summary_.spurious_acquisitions},
                   {"tracks", summary_.tracks},
                   {"hidden", hiddenSpellsJson(hidden_.spells())}};
+  if (!truth_ids_.empty()) {
+    summary["tracking"] = trackingJson(tracking_.result(), tracking_.params());
+  }
   return {{"schema", "anchorlab-run-report"},
           {"version", 1},
           {"anchorlab_version", versionString()},
@@ -125,11 +165,26 @@ std::string formatSummary(const RunSummary& summary) {
   if (summary.tracks > 0) {
     text << "; " << summary.tracks << " tracking spells";
   }
+  if (summary.tracking) {
+    text << "\n" << formatTracking(*summary.tracking);
+  }
   const std::string spells = formatHiddenSpells(summary.hidden_spells);
   if (!spells.empty()) {
     text << "\n" << spells.substr(0, spells.size() - 1);
   }
   return text.str();
+}
+
+std::string formatTracking(const TrackingResult& r) {
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "tracking: MOTA %.3f, IDF1 %.3f (IDP %.3f, IDR %.3f), %zu ID switches, %zu "
+                "fragmentations, %zu misses, %zu false positives of %zu ground-truth detections; "
+                "%zu mostly tracked, %zu mostly lost of %zu objects",
+                r.mota, r.idf1, r.idp, r.idr, r.id_switches, r.fragmentations, r.misses,
+                r.false_positives, r.ground_truth, r.mostly_tracked, r.mostly_lost,
+                r.truth_trajectories);
+  return line;
 }
 
 }  // namespace anchorlab::pipeline

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include <anchorlab/pipeline/hidden_object_log.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
 #include <anchorlab/pipeline/snapshot.hpp>
+#include <anchorlab/pipeline/tracking_metrics.hpp>
 
 namespace anchorlab::pipeline {
 
@@ -37,13 +39,16 @@ struct RunSummary {
   std::size_t tracks = 0;
   /// With ground truth of containment: every spell of an object hidden in a cup or hand.
   std::vector<HiddenSpell> hidden_spells;
+  /// With ground truth: the standard multi-object-tracking figures (CLEAR-MOT, IDF1).
+  std::optional<TrackingResult> tracking;
 };
 
 /// Builds the run report (schema resources/schemas/run-report.schema.json) frame by frame.
 class RunReportBuilder {
  public:
-  /// Describes the input by `source`'s kind, name, frame count and truth ids.
-  explicit RunReportBuilder(const PerceptSource& source);
+  /// Describes the input by `source`'s kind, name, frame count and truth ids; scores tracking
+  /// with `tracking` when the input has ground truth.
+  explicit RunReportBuilder(const PerceptSource& source, TrackingMetrics::Params tracking = {});
 
   void addFrame(const Snapshot& snapshot);
   /// The summary of the frames added so far.
@@ -63,6 +68,7 @@ class RunReportBuilder {
   std::string reasoner_ = "none";
   nlohmann::json queries_ = nlohmann::json::array();
   HiddenObjectLog hidden_;
+  TrackingMetrics tracking_;
   nlohmann::json frames_ = nlohmann::json::array();
   nlohmann::json events_ = nlohmann::json::array();
   RunSummary summary_;
@@ -71,7 +77,13 @@ class RunReportBuilder {
   std::map<std::string, std::size_t> last_frame_of_truth_;
 };
 
-/// One line: "N frames, N percepts, N anchors (N acquire, N re-acquire)[, truth: ...]".
+/// One line: "N frames, N percepts, N anchors (N acquire, N re-acquire)[, truth: ...]", then
+/// with ground truth "tracking: MOTA …, IDF1 …, …" and a line per hidden spell.
 std::string formatSummary(const RunSummary& summary);
+
+/// One line: "tracking: MOTA 0.981, IDF1 0.994 (IDP …, IDR …), N ID switches, N fragmentations,
+/// N misses, N false positives of N ground-truth detections; N mostly tracked, N mostly lost of
+/// N objects".
+std::string formatTracking(const TrackingResult& result);
 
 }  // namespace anchorlab::pipeline

@@ -39,10 +39,14 @@ bool ScenarioSource::next(PerceptFrame& frame) {
   frame.stage_ms.emplace_back("oracle", msSince(start));
   frame.truth_holders = sim::truthHolders(player_, time_s);
   frame.truth_visibility.clear();
+  std::vector<std::string> object_ids;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     frame.truth_visibility[scene.objects[i].id] =
         i < last_render_->visible_fraction.size() ? last_render_->visible_fraction[i] : 0.0;
+    object_ids.push_back(scene.objects[i].id);
   }
+  frame.truth_regions = truthRegions(last_render_->instance, last_render_->points,
+                                     last_render_->world_to_camera.inverse(), object_ids);
   frame.view.reset();
   if (frame_views_) {
     auto view =

@@ -10,6 +10,7 @@
 #include <anchorlab/anchoring/anchor.hpp>
 #include <anchorlab/anchoring/anchoring_event.hpp>
 #include <anchorlab/pipeline/frame_view.hpp>
+#include <anchorlab/pipeline/truth_region.hpp>
 
 #include <Eigen/Core>
 
@@ -65,6 +66,9 @@ struct Snapshot {
   /// Where the input knows it: each ground-truth object's visible fraction of its silhouette
   /// in this frame (PerceptFrame::truth_visibility).
   std::map<std::string, double> truth_visibility;
+  /// Where the input knows it: each visible ground-truth object's image box and centre
+  /// (PerceptFrame::truth_regions).
+  std::map<std::string, TruthRegion> truth_regions;
   /// The frame's images, cloud and outlines (outlines in `percepts` order) when the source
   /// made them; null otherwise.
   std::shared_ptr<const FrameView> view;

@@ -100,6 +100,46 @@ TEST(RunReport, ALongOcclusionShowsAsASpuriousAcquisition) {
   EXPECT_EQ(summary.spurious_acquisitions, 1u);
   EXPECT_EQ(summary.fragmented_objects, 1u);
   EXPECT_EQ(summary.anchors, 3u);
+  // The same in the standard measures. A recorded input has no visibility, so the ground truth
+  // is the labelled percepts: 7 (cup 4, ball 3), all matched. The ball's return under ball-2 is
+  // one mismatch: MOTA = 1 − 1/7. IDF1: cup-a↔cup-1 4 frames, ball-a↔ball-1 2: IDTP 6 of 7
+  // and 7, IDF1 = 12/14.
+  ASSERT_TRUE(summary.tracking);
+  EXPECT_EQ(summary.tracking->ground_truth, 7u);
+  EXPECT_EQ(summary.tracking->id_switches, 1u);
+  EXPECT_DOUBLE_EQ(summary.tracking->mota, 1.0 - 1.0 / 7.0);
+  EXPECT_DOUBLE_EQ(summary.tracking->idf1, 12.0 / 14.0);
+}
+
+TEST(RunReport, TrackingMeasuresInTheReportAndTheSummary) {
+  RunSummary summary;
+  const nlohmann::json report = runReport(twoObjectSequence(), &summary);
+  const nlohmann::json& tracking = report["summary"]["tracking"];
+  EXPECT_EQ(tracking["ground_truth"], 7u);
+  EXPECT_EQ(tracking["matches"], 7u);
+  EXPECT_EQ(tracking["id_switches"], 0u);
+  EXPECT_EQ(tracking["fragmentations"], 0u);  // the ball's unseen frame is no ground truth
+  EXPECT_DOUBLE_EQ(tracking["mota"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(tracking["idf1"].get<double>(), 1.0);
+  EXPECT_EQ(tracking["track_of_truth"]["ball-a"], "ball-1");
+  const std::string text = formatSummary(summary);
+  const std::size_t second = text.find('\n') + 1;
+  EXPECT_EQ(text.substr(second, text.find('\n', second) - second),
+            "tracking: MOTA 1.000, IDF1 1.000 (IDP 1.000, IDR 1.000), 0 ID switches, 0 "
+            "fragmentations, 0 misses, 0 false positives of 7 ground-truth detections; 2 mostly "
+            "tracked, 0 mostly lost of 2 objects");
+  // Without ground truth there is nothing to score.
+  PerceptSequence unlabelled = twoObjectSequence();
+  unlabelled.truth_ids.clear();
+  for (auto& frame : unlabelled.frames) {
+    for (auto& percept : frame.percepts) {
+      percept.truth_id.reset();
+    }
+  }
+  RunSummary none;
+  EXPECT_FALSE(runReport(unlabelled, &none)["summary"].contains("tracking"));
+  EXPECT_FALSE(none.tracking);
+  EXPECT_EQ(formatSummary(none).find("tracking:"), std::string::npos);
 }
 
 TEST(RunReport, BuiltinSequenceKeepsIdentitiesThroughTheShortOcclusion) {
