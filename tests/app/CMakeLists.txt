@@ -40,3 +40,9 @@ set_tests_properties(packaging_metadata PROPERTIES LABELS "packaging")
 add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(package_deb PROPERTIES LABELS "packaging" TIMEOUT 600)
+
+# The tracking measures and the MOTChallenge export of `anchorlab run`.
+add_test(NAME app_cli_tracking
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tracking_test.sh
+          $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+set_tests_properties(app_cli_tracking PROPERTIES LABELS "app" TIMEOUT 600)
