@@ -32,6 +32,12 @@ enum class SwapPath {
   kStraight,  ///< "straight": along the line between them (they pass through each other)
 };
 
+/// Which two cups a shuffle's swap may take.
+enum class SwapPairs {
+  kAny,         ///< "any": any two of the cups
+  kNeighbours,  ///< "neighbours": the cups on two places next to each other in the list's order
+};
+
 /// What an action does; the rules are in resources/scenarios/README.md.
 enum class ActionKind {
   kMove,     ///< "move" (any free object) or "carry" (a hand): to a position over the duration
@@ -117,6 +123,12 @@ struct Action {
   double swap_duration_s = 1.0;
   double pause_s = 0.0;
   SwapPath path = SwapPath::kArc;
+  /// shuffle: which pairs may swap. The places are where the listed cups stand when the shuffle
+  /// starts, in the order of `cups`; place i neighbours places i − 1 and i + 1.
+  SwapPairs pairs = SwapPairs::kAny;
+  /// shuffle, path arc: the most the cups go to the side at the middle of a swap, metres (> 0);
+  /// unset: half the distance between the two cups, however far apart they are.
+  std::optional<double> arc_side_max_m;
   /// shuffle: each cup ends its swap up to this far (metres, uniform in x and y) from the other
   /// cup's place; drawn from the seed.
   double jitter_m = 0.0;

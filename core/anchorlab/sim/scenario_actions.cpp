@@ -114,8 +114,9 @@ Action readReveal(const json& value, const std::string& path) {
 Action readShuffle(const json& value, const std::string& path) {
   Action action;
   action.kind = ActionKind::kShuffle;
-  const ScenarioFields fields(value, path, {"action", "at", "cups", "swaps"},
-                              {"comment", "swap_duration", "pause", "path", "jitter", "easing"});
+  const ScenarioFields fields(
+      value, path, {"action", "at", "cups", "swaps"},
+      {"comment", "swap_duration", "pause", "path", "jitter", "easing", "pairs", "arc_side_max"});
   const json& cups = fields.array("cups");
   for (std::size_t i = 0; i < cups.size(); ++i) {
     action.cups.push_back(textAt(cups[i], pointer(fields.path("cups"), i)));
@@ -131,6 +132,14 @@ Action readShuffle(const json& value, const std::string& path) {
     failField(fields.path("path"), "unknown path '" + swap_path + "' (expected arc or straight)");
   }
   action.path = swap_path == "arc" ? SwapPath::kArc : SwapPath::kStraight;
+  const std::string pairs = fields.text("pairs", "any");
+  if (pairs != "any" && pairs != "neighbours") {
+    failField(fields.path("pairs"), "unknown pairs '" + pairs + "' (expected any or neighbours)");
+  }
+  action.pairs = pairs == "any" ? SwapPairs::kAny : SwapPairs::kNeighbours;
+  if (fields.has("arc_side_max")) {
+    action.arc_side_max_m = fields.numberIn("arc_side_max", 0.0, 0.0, kHuge, true);
+  }
   return action;
 }
 

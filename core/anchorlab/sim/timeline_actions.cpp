@@ -291,9 +291,19 @@ void TimelineCompiler::compileShuffle(std::size_t index) {
     requireFree(index, field, c, a.at_s, t_end);
     cups.push_back(c);
   }
+  if (a.arc_side_max_m && !(*a.arc_side_max_m > 0.0)) {
+    fail(actionPath(index, "arc_side_max"), "must be > 0");
+  }
   // One generator per action, so a shuffle's draws do not depend on the other actions.
   std::mt19937_64 engine(splitMix64(scenario_.seed ^ splitMix64(index + 1)));
-  const std::uint64_t pairs = cups.size() * (cups.size() - 1) / 2;
+  // occupant[p]: the cup (index into `cups`) on place p; the places are where the cups stood
+  // at the start, in listed order, so "neighbours" means next to each other in that order.
+  std::vector<std::size_t> occupant(cups.size());
+  for (std::size_t p = 0; p < cups.size(); ++p) {
+    occupant[p] = p;
+  }
+  const bool neighbours = a.pairs == SwapPairs::kNeighbours;
+  const std::uint64_t pairs = neighbours ? cups.size() - 1 : cups.size() * (cups.size() - 1) / 2;
   std::uint64_t previous = pairs;
   for (int k = 0; k < a.swaps; ++k) {
     const double t0 = a.at_s + k * (a.swap_duration_s + a.pause_s);
@@ -306,11 +316,19 @@ void TimelineCompiler::compileShuffle(std::size_t index) {
     }
     previous = pair;
     std::size_t first = 0;
-    while (pair >= cups.size() - 1 - first) {
-      pair -= cups.size() - 1 - first;
-      ++first;
+    std::size_t second = 0;
+    if (neighbours) {
+      // Pair p is places p and p + 1, whichever cups stand there now.
+      first = occupant[pair];
+      second = occupant[pair + 1];
+      std::swap(occupant[pair], occupant[pair + 1]);
+    } else {
+      while (pair >= cups.size() - 1 - first) {
+        pair -= cups.size() - 1 - first;
+        ++first;
+      }
+      second = first + 1 + pair;
     }
-    const std::size_t second = first + 1 + pair;
     const double side = (engine() & 1u) ? 1.0 : -1.0;
     const Eigen::Vector3d jitter_first(a.jitter_m * symmetricUnit(engine),
                                        a.jitter_m * symmetricUnit(engine), 0.0);
@@ -324,6 +342,10 @@ void TimelineCompiler::compileShuffle(std::size_t index) {
     if (a.path == SwapPath::kArc && delta.norm() > 1e-9) {
       // Sideways by half the distance at the middle: the cups are then a full distance apart.
       arc = side * Eigen::Vector3d(-delta.y(), delta.x(), 0.0) / 2.0;
+      // A cap keeps long swaps (across a row of many cups) on the table and in view.
+      if (a.arc_side_max_m && arc.norm() > *a.arc_side_max_m) {
+        arc *= *a.arc_side_max_m / arc.norm();
+      }
     }
     addMotion(cups[first], index, t0, t1,
               Pose{from_second.position_m + jitter_first, from_first.yaw_deg}, a.easing, arc);

@@ -331,6 +331,81 @@ TEST(ScenarioShuffle, CupsTradePlacesAndKeepWhatTheyContain) {
   }
 }
 
+// Five cups in a row along x (0.15 m apart, at y = 0.1), shuffled 12 times with `pairs` and,
+// when given, `arc_side_max`.
+ScenarioPlayer rowShuffle(const std::string& pairs, std::optional<double> arc_side_max,
+                          std::uint64_t seed) {
+  json cups = json::array();
+  json names = json::array();
+  for (int i = 0; i < 5; ++i) {
+    const std::string id = "r" + std::to_string(i);
+    cups.push_back(object(id, "cup", {0.09, 0.09, 0.1}, {-0.3 + 0.15 * i, 0.1, 0}));
+    names.push_back(id);
+  }
+  json shuffle = {{"action", "shuffle"}, {"cups", names}, {"at", 0},       {"swaps", 12},
+                  {"swap_duration", 1},  {"pause", 0},    {"pairs", pairs}};
+  if (arc_side_max) {
+    shuffle["arc_side_max"] = *arc_side_max;
+  }
+  const json d = {{"name", "row"}, {"duration", 12},  {"fps", 30},
+                  {"seed", seed},  {"objects", cups}, {"timeline", {shuffle}}};
+  std::istringstream in(d.dump());
+  return ScenarioPlayer(readScenario(in, "row.json"));
+}
+
+// The places (0 … 4, left to right) the two cups that moved in swap k (k-th second) left.
+std::vector<int> swappedPlaces(const ScenarioPlayer& player, int k) {
+  std::vector<int> places;
+  for (int i = 0; i < 5; ++i) {
+    const std::string id = "r" + std::to_string(i);
+    const Eigen::Vector3d before = positionOf(player, id, k);
+    if ((positionOf(player, id, k + 1.0) - before).norm() > 1e-6) {
+      places.push_back(static_cast<int>(std::lround((before.x() + 0.3) / 0.15)));
+    }
+  }
+  return places;
+}
+
+TEST(ScenarioShuffle, NeighboursSwapOnlyAdjacentPlacesAnySwapsFarOnesToo) {
+  int far_swaps = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const ScenarioPlayer neighbours = rowShuffle("neighbours", std::nullopt, seed);
+    const ScenarioPlayer any = rowShuffle("any", std::nullopt, seed);
+    for (int k = 0; k < 12; ++k) {
+      const std::vector<int> near = swappedPlaces(neighbours, k);
+      ASSERT_EQ(near.size(), 2u);
+      EXPECT_EQ(std::abs(near[0] - near[1]), 1) << "seed " << seed << ", swap " << k;
+      const std::vector<int> places = swappedPlaces(any, k);
+      ASSERT_EQ(places.size(), 2u);
+      far_swaps += std::abs(places[0] - places[1]) > 1 ? 1 : 0;
+    }
+  }
+  // With five cups 6 of the 10 pairs are not neighbours: about 43 of 72 swaps.
+  EXPECT_GT(far_swaps, 25);
+}
+
+TEST(ScenarioShuffle, ArcSideMaxCapsHowFarCupsGoSideways) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const ScenarioPlayer free = rowShuffle("any", std::nullopt, seed);
+    const ScenarioPlayer capped = rowShuffle("any", 0.12, seed);
+    double free_side_m = 0.0;
+    double capped_side_m = 0.0;
+    for (double t = 0.0; t <= 12.0; t += 1.0 / 30) {
+      for (int i = 0; i < 5; ++i) {
+        const std::string id = "r" + std::to_string(i);
+        free_side_m = std::max(free_side_m, std::abs(positionOf(free, id, t).y() - 0.1));
+        capped_side_m = std::max(capped_side_m, std::abs(positionOf(capped, id, t).y() - 0.1));
+      }
+      // The cap changes the paths, not the swaps.
+      if (std::fmod(t + 1e-9, 1.0) < 1e-6) {
+        expectNear(positionOf(capped, "r0", t), positionOf(free, "r0", t));
+      }
+    }
+    EXPECT_LE(capped_side_m, 0.12 + 1e-9);
+    EXPECT_GT(free_side_m, 0.12);
+  }
+}
+
 TEST(ScenarioPlayer, SceneAtIsPure) {
   const ScenarioPlayer player(builtinScenario("shell-game"));
   std::vector<double> times;

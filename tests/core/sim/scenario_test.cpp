@@ -78,7 +78,8 @@ TEST(ScenarioReader, ReadsEveryField) {
        "yaw_deg": 90, "easing": "linear", "arc_height": 0.05},
       {"action": "cover", "cup": "cup", "object": "cube", "at": 3.5},
       {"action": "shuffle", "cups": ["cup", "cup2"], "at": 5, "swaps": 1, "swap_duration": 0.5,
-       "pause": 0.2, "path": "straight", "jitter": 0.01, "easing": "linear"}
+       "pause": 0.2, "path": "straight", "jitter": 0.01, "easing": "linear",
+       "pairs": "neighbours", "arc_side_max": 0.2}
     ]
   })");
   EXPECT_EQ(s.name, "full");
@@ -127,6 +128,8 @@ TEST(ScenarioReader, ReadsEveryField) {
   EXPECT_EQ(shuffle.path, SwapPath::kStraight);
   EXPECT_DOUBLE_EQ(shuffle.swap_duration_s, 0.5);
   EXPECT_DOUBLE_EQ(shuffle.jitter_m, 0.01);
+  EXPECT_EQ(shuffle.pairs, SwapPairs::kNeighbours);
+  EXPECT_DOUBLE_EQ(shuffle.arc_side_max_m.value(), 0.2);
 }
 
 TEST(ScenarioReader, DefaultsForOptionalFields) {
@@ -240,6 +243,18 @@ TEST(ScenarioReader, ActionErrorsNamePathAndProblem) {
   EXPECT_EQ(errorOf(withAction(
                 d, {{"action", "shuffle"}, {"cups", {"cup", "cup"}}, {"at", 1}, {"swaps", 2.5}})),
             "s.json: /timeline/0/swaps: expected a whole number from 1 to 100000");
+  EXPECT_EQ(errorOf(withAction(d, {{"action", "shuffle"},
+                                   {"cups", {"cup", "cup"}},
+                                   {"at", 1},
+                                   {"swaps", 2},
+                                   {"pairs", "far"}})),
+            "s.json: /timeline/0/pairs: unknown pairs 'far' (expected any or neighbours)");
+  EXPECT_EQ(errorOf(withAction(d, {{"action", "shuffle"},
+                                   {"cups", {"cup", "cup"}},
+                                   {"at", 1},
+                                   {"swaps", 2},
+                                   {"arc_side_max", 0}})),
+            "s.json: /timeline/0/arc_side_max: must be > 0");
   EXPECT_EQ(errorOf(withAction(d, {{"action", "reveal"},
                                    {"object", "ball"},
                                    {"at", 1},
