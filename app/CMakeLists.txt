@@ -12,6 +12,7 @@ add_executable(anchorlab
   labels_command.cpp
   train_command.cpp
   record_command.cpp
+  generate_command.cpp
   train_classifier_command.cpp
   gui_command.cpp
 )

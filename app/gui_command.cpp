@@ -43,6 +43,8 @@ void configureParser(QCommandLineParser& parser) {
       "(anchorlab train-classifier --help)\n"
       "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "
       "--help)\n"
+      "  generate  write a seeded shell-game variant as a scenario file (anchorlab generate "
+      "--help)\n"
       "  export  write a scenario as a rosbag in kinect2_bridge layout (anchorlab export "
       "--help)\n"
       "  eval-perception  score the segmentation against the simulator's truth (anchorlab "

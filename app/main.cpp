@@ -7,6 +7,7 @@
 #include "config_command.hpp"
 #include "eval_perception_command.hpp"
 #include "eval_reasoning_command.hpp"
+#include "generate_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
 #include "labels_command.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
       {"record", anchorlab::app::recordCommand},
+      {"generate", anchorlab::app::generateCommand},
       {"export", anchorlab::app::exportCommand},
       {"ros", anchorlab::app::rosNodeCommand},
       {"eval-perception", anchorlab::app::evalPerceptionCommand},

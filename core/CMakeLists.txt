@@ -137,6 +137,7 @@ add_library(anchorlab_core STATIC
   anchorlab/sim/scenario_player.cpp
   anchorlab/sim/builtin_scenarios.cpp
   anchorlab/sim/scenario_variants.cpp
+  anchorlab/sim/shell_game_generator.cpp
   anchorlab/sim/scenario_frame_source.cpp
 )
 add_library(anchorlab::core ALIAS anchorlab_core)

@@ -14,6 +14,11 @@ add_test(NAME app_cli
           ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
 set_tests_properties(app_cli PROPERTIES LABELS "app" TIMEOUT 600)
 
+add_test(NAME app_cli_generate
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_generate_test.sh
+          $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+set_tests_properties(app_cli_generate PROPERTIES LABELS "app" TIMEOUT 300)
+
 add_test(NAME schemas_validate_shipped_files
   COMMAND ${ANCHORLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py
           --jsonl ${PROJECT_SOURCE_DIR}/resources/schemas/percepts.schema.json
