@@ -67,6 +67,7 @@ add_library(anchorlab_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_model_sidecar.cpp
   anchorlab/pipeline/matcher_choice.cpp
   anchorlab/common/atomic_file.cpp
+  anchorlab/common/json_text.cpp
   anchorlab/common/model_file.cpp
   anchorlab/config/config.cpp
   anchorlab/config/stage_params.cpp

@@ -26,6 +26,7 @@ add_executable(anchorlab_core_tests
   sim/scenario_player_test.cpp
   sim/builtin_scenarios_test.cpp
   sim/shell_game_generator_test.cpp
+  common/json_text_test.cpp
   classification/segment_features_test.cpp
   classification/feature_classifier_test.cpp
   classification/segment_directory_test.cpp

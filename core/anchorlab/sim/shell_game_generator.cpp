@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/json_text.hpp>
 #include <anchorlab/sim/noise_source.hpp>
 #include <anchorlab/sim/shell_game_generator.hpp>
 
@@ -110,53 +111,6 @@ std::string describe(const ShellGameSpec& spec) {
       << " swaps of " << (spec.non_neighbour_swaps ? "any two cups" : "neighbours only") << " at "
       << formatNumber(spec.speed) << "x speed; then each cup is lifted and put back in turn.";
   return out.str();
-}
-
-bool isScalar(const json& value) {
-  return !value.is_object() && !value.is_array();
-}
-
-// One line for a value made of scalars and lists of scalars only; nothing for anything deeper.
-std::optional<std::string> oneLine(const json& value) {
-  if (isScalar(value)) {
-    return value.dump();
-  }
-  std::string text = value.is_array() ? "[" : "{";
-  bool first = true;
-  for (auto it = value.begin(); it != value.end(); ++it) {
-    if (value.is_object() ? !(isScalar(*it) || (it->is_array() && oneLine(*it))) : !isScalar(*it)) {
-      return std::nullopt;
-    }
-    text += first ? "" : ", ";
-    first = false;
-    if (value.is_object()) {
-      text += json(it.key()).dump() + ": ";
-    }
-    text += *oneLine(*it);
-  }
-  return text + (value.is_array() ? "]" : "}");
-}
-
-// Like the shipped scenario files: what fits on a line of 100 characters is one line.
-void writeText(const json& value, int indent, std::string& out) {
-  const std::optional<std::string> line = oneLine(value);
-  if (line && (isScalar(value) || indent + line->size() <= 100)) {
-    out += *line;
-    return;
-  }
-  const std::string pad(indent + 2, ' ');
-  out += value.is_array() ? "[\n" : "{\n";
-  bool first = true;
-  for (auto it = value.begin(); it != value.end(); ++it) {
-    out += first ? "" : ",\n";
-    first = false;
-    out += pad;
-    if (value.is_object()) {
-      out += json(it.key()).dump() + ": ";
-    }
-    writeText(*it, indent + 2, out);
-  }
-  out += "\n" + std::string(indent, ' ') + (value.is_array() ? "]" : "}");
 }
 
 }  // namespace
@@ -409,9 +363,7 @@ json shellGameJson(const ShellGameSpec& spec) {
 }
 
 std::string shellGameText(const ShellGameSpec& spec) {
-  std::string text;
-  writeText(shellGameJson(spec), 0, text);
-  return text + "\n";
+  return compactJsonText(shellGameJson(spec)) + "\n";
 }
 
 Scenario shellGameScenario(const ShellGameSpec& spec) {
