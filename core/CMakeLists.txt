@@ -67,6 +67,7 @@ add_library(anchorlab_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_model_sidecar.cpp
   anchorlab/pipeline/matcher_choice.cpp
   anchorlab/common/atomic_file.cpp
+  anchorlab/common/json_text.cpp
   anchorlab/common/model_file.cpp
   anchorlab/config/config.cpp
   anchorlab/config/stage_params.cpp
@@ -141,6 +142,7 @@ add_library(anchorlab_core STATIC
   anchorlab/sim/scenario_player.cpp
   anchorlab/sim/builtin_scenarios.cpp
   anchorlab/sim/scenario_variants.cpp
+  anchorlab/sim/shell_game_generator.cpp
   anchorlab/sim/scenario_frame_source.cpp
 )
 add_library(anchorlab::core ALIAS anchorlab_core)
