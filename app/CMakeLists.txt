@@ -11,6 +11,7 @@ add_executable(anchorlab
   label_command.cpp
   labels_command.cpp
   train_command.cpp
+  boundary_command.cpp
   record_command.cpp
   train_classifier_command.cpp
   gui_command.cpp

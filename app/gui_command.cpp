@@ -39,6 +39,7 @@ void configureParser(QCommandLineParser& parser) {
       "  labels  a label store's contents; CSV import / export, merging (anchorlab labels "
       "--help)\n"
       "  train   train and evaluate matchers on label stores (anchorlab train --help)\n"
+      "  boundary  draw a matcher's decision boundary as PNG (anchorlab boundary --help)\n"
       "  train-classifier  train and evaluate the feature classifier on labelled segments "
       "(anchorlab train-classifier --help)\n"
       "  record  render a scenario into a PCD/PNG sequence directory (anchorlab record "

@@ -4,10 +4,13 @@
 #include <exception>
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <QCommandLineParser>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/learning/decision_kind.hpp>
 #include <anchorlab/learning/label_store.hpp>
 
 #include "app_options.hpp"
@@ -28,14 +31,22 @@ std::string countsByName(const std::map<std::string, std::size_t>& counts) {
 void printSummary(const learning::LabelStore& store) {
   std::map<std::string, std::size_t> annotators;
   std::map<std::string, std::size_t> sessions;
+  struct KindCounts {
+    std::size_t decisions = 0, labels = 0, matches = 0;
+  };
+  std::map<std::string, KindCounts> kinds;
   std::size_t matches = 0;
   std::int64_t last_decision = -1;
   const std::vector<learning::LabelRow> rows = store.rows();
   for (const learning::LabelRow& row : rows) {
     matches += row.label == 1 ? 1 : 0;
+    KindCounts& kind = kinds[row.kind];
+    ++kind.labels;
+    kind.matches += row.label == 1 ? 1 : 0;
     if (row.decision_id != last_decision) {
       ++annotators[row.annotator];
       ++sessions[row.session];
+      ++kind.decisions;
       last_decision = row.decision_id;
     }
   }
@@ -43,6 +54,23 @@ void printSummary(const learning::LabelStore& store) {
               store.decisionCount(), rows.size(), matches, rows.size() - matches);
   std::printf("annotators: %s\n", countsByName(annotators).c_str());
   std::printf("sessions: %zu\n", sessions.size());
+  // The kinds in precedence order, then any others (unknown: decisions of older stores).
+  std::vector<std::string> order;
+  for (const learning::DecisionKind kind : learning::kDecisionKinds) {
+    order.emplace_back(learning::decisionKindName(kind));
+  }
+  for (const auto& entry : kinds) {
+    if (!learning::decisionKindFromName(entry.first)) {
+      order.push_back(entry.first);
+    }
+  }
+  std::printf("%-20s %10s %8s %7s %9s\n", "kind", "decisions", "labels", "match", "no match");
+  for (const std::string& name : order) {
+    const auto found = kinds.find(name);
+    const KindCounts counts = found == kinds.end() ? KindCounts{} : found->second;
+    std::printf("%-20s %10zu %8zu %7zu %9zu\n", name.c_str(), counts.decisions, counts.labels,
+                counts.matches, counts.labels - counts.matches);
+  }
 }
 
 }  // namespace

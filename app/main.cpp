@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include "boundary_command.hpp"
 #include "config_command.hpp"
 #include "eval_perception_command.hpp"
 #include "eval_reasoning_command.hpp"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
       {"labels", anchorlab::app::labelsCommand},
       {"train", anchorlab::app::trainCommand},
       {"train-classifier", anchorlab::app::trainClassifierCommand},
+      {"boundary", anchorlab::app::boundaryCommand},
       {"record", anchorlab::app::recordCommand},
       {"export", anchorlab::app::exportCommand},
       {"ros", anchorlab::app::rosNodeCommand},

@@ -13,7 +13,9 @@
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/config/stage_params.hpp>
+#include <anchorlab/learning/decision_boundary.hpp>
 #include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/learning/mean_similarity_baseline.hpp>
 #include <anchorlab/learning/training_run.hpp>
 
 #include "app_options.hpp"
@@ -38,6 +40,21 @@ std::vector<MatcherKind> kindsOf(const std::string& name) {
   return {kind};
 }
 
+// Every pair of the stores at `paths`; `sources` gets their names, comma-separated.
+std::vector<learning::LabelledPair> pairsOf(const QStringList& paths, std::string& sources) {
+  std::vector<learning::LabelledPair> pairs;
+  for (const QString& path : paths) {
+    const learning::LabelStore store = learning::LabelStore::open(path.toStdString());
+    const std::vector<learning::LabelledPair> more = store.pairs();
+    pairs.insert(pairs.end(), more.begin(), more.end());
+    sources += (sources.empty() ? "" : ", ") + path.toStdString();
+  }
+  if (pairs.empty()) {
+    throw InputError(sources + ": no labelled pairs");
+  }
+  return pairs;
+}
+
 }  // namespace
 
 int trainCommand(const QStringList& arguments) {
@@ -59,6 +76,14 @@ int trainCommand(const QStringList& arguments) {
                     "Save the model of --kind (one kind) trained on the 70 % (on all pairs with "
                     "--folds), with its sidecar.",
                     "MODEL"});
+  parser.addOption({"test-labels",
+                    "Label store(s) of held-out inputs: train on all of --labels and test on "
+                    "these instead of the 70/30 split. Repeatable.",
+                    "FILE"});
+  parser.addOption({"boundary",
+                    "Draw the saved model's decision boundary (see anchorlab boundary) as PNG "
+                    "to FILE.",
+                    "FILE.png"});
   parser.addOption({"json", "Also write the results as JSON to FILE.", "FILE"});
   parser.addOption({"config", "YAML file laid over the defaults (training.*).", "FILE"});
   if (const std::optional<int> exit = parseVerbArguments(parser, arguments, "train")) {
@@ -75,16 +100,20 @@ int trainCommand(const QStringList& arguments) {
       throw InputError("--seed: expected a whole number ≥ 0");
     }
     const config::StageParams params = config::readStageParams(configFrom(parser));
-    std::vector<learning::LabelledPair> pairs;
     std::string sources;
-    for (const QString& path : parser.values("labels")) {
-      const learning::LabelStore store = learning::LabelStore::open(path.toStdString());
-      const std::vector<learning::LabelledPair> more = store.pairs();
-      pairs.insert(pairs.end(), more.begin(), more.end());
-      sources += (sources.empty() ? "" : ", ") + path.toStdString();
+    const std::vector<learning::LabelledPair> pairs = pairsOf(parser.values("labels"), sources);
+    std::string test_sources;
+    const std::vector<learning::LabelledPair> held_out =
+        parser.isSet("test-labels") ? pairsOf(parser.values("test-labels"), test_sources)
+                                    : std::vector<learning::LabelledPair>();
+    if (parser.isSet("test-labels") && parser.isSet("folds")) {
+      throw InputError("--test-labels and --folds: choose one way of testing");
     }
-    if (pairs.empty()) {
-      throw InputError(sources + ": no labelled pairs");
+    if (parser.isSet("boundary") && !parser.isSet("out")) {
+      throw InputError("--boundary draws the saved model: give --out too");
+    }
+    if (parser.isSet("boundary") && kinds.size() != 1) {
+      throw InputError("--boundary draws one model: give one --kind");
     }
     learning::TrainingPlan plan;
     plan.evaluation.seed = seed;
@@ -95,6 +124,10 @@ int trainCommand(const QStringList& arguments) {
       if (!ok || plan.evaluation.folds < 2) {
         throw InputError("--folds: expected a whole number ≥ 2");
       }
+    }
+    if (!held_out.empty()) {
+      plan.evaluation.method = learning::Evaluation::Method::kHeldOut;
+      plan.evaluation.held_out = held_out;
     }
     const bool k_fold = plan.evaluation.method == learning::Evaluation::Method::kKFold;
     std::size_t positives = 0;
@@ -107,7 +140,13 @@ int trainCommand(const QStringList& arguments) {
                                {"split_seed", seed}};
     std::printf("%zu pairs (%zu match, %zu no match) from %s; ", pairs.size(), positives,
                 pairs.size() - positives, sources.c_str());
-    if (k_fold) {
+    if (!held_out.empty()) {
+      std::printf("trained on all of them, tested on %zu held-out pairs from %s\n\n",
+                  held_out.size(), test_sources.c_str());
+      document["train"] = pairs.size();
+      document["test"] = held_out.size();
+      document["test_labels"] = test_sources;
+    } else if (k_fold) {
       std::printf("%d-fold cross-validation, seed %llu (models kept are trained on all pairs)\n\n",
                   plan.evaluation.folds, static_cast<unsigned long long>(seed));
       document["folds"] = plan.evaluation.folds;
@@ -146,8 +185,24 @@ int trainCommand(const QStringList& arguments) {
       std::fflush(stdout);
       results.push_back(row);
     }
+    // The untrained baseline on the same test pairs: if it is near 100 %, the labels are easy.
+    const std::vector<learning::LabelledPair> test = learning::testPairsOf(pairs, plan.evaluation);
+    nlohmann::json baseline = {{"rule", "mean of the similarities > 0.6"}, {"threshold", 0.6}};
+    std::printf("%-13s |", "mean > 0.6");
+    for (const FeatureSet set : {FeatureSet::kWithTime, FeatureSet::kWithoutTime}) {
+      const learning::MeanSimilarityBaseline rule{0.6, set};
+      const anchoring::MatchMetrics m = learning::metricsOf(rule.confusion(test));
+      std::printf(" %10.4f %12.4f |", m.accuracy, m.f1);
+      baseline[anchoring::featureSetName(set)] = {{"accuracy", m.accuracy},
+                                                  {"precision", m.precision},
+                                                  {"recall", m.recall},
+                                                  {"f1", m.f1},
+                                                  {"test_samples", m.samples}};
+    }
+    std::printf("  (baseline, untrained)\n");
     if (parser.isSet("json")) {
       document["results"] = results;
+      document["baseline"] = baseline;
       writeFileAtomically(parser.value("json").toStdString(), document.dump(2) + "\n");
     }
     if (parser.isSet("out")) {
@@ -164,7 +219,14 @@ int trainCommand(const QStringList& arguments) {
         anchoring::saveMatcher(*result.matcher, learning::metadataOf(result, sources),
                                path.string());
         std::printf("saved %s: %s\n", path.c_str(), result.matcher->description().c_str());
+        if (parser.isSet("boundary") && to_save.size() == 1) {
+          const std::string picture = parser.value("boundary").toStdString();
+          learning::DecisionBoundary({}).writePng(*result.matcher, path.filename().string(),
+                                                  picture);
+          std::printf("drew its decision boundary to %s\n", picture.c_str());
+        }
       }
+
     }
     return 0;
   } catch (const std::exception& e) {

@@ -94,6 +94,9 @@ add_library(anchorlab_core STATIC
   anchorlab/learning/label_store.cpp
   anchorlab/learning/label_store_csv.cpp
   anchorlab/learning/oracle_labeller.cpp
+  anchorlab/learning/decision_kind.cpp
+  anchorlab/learning/mean_similarity_baseline.cpp
+  anchorlab/learning/decision_boundary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_classifier_sidecar.cpp
   anchorlab/classification/segment_patch.cpp

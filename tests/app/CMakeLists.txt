@@ -40,3 +40,10 @@ set_tests_properties(packaging_metadata PROPERTIES LABELS "packaging")
 add_test(NAME package_deb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(package_deb PROPERTIES LABELS "packaging" TIMEOUT 600)
+
+# The label / labels / train / boundary verbs (decision kinds, store migration, held-out
+# training with the baseline, boundary pictures).
+add_test(NAME app_cli_labels
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_labels_test.sh
+          $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+set_tests_properties(app_cli_labels PROPERTIES LABELS "app" TIMEOUT 600)

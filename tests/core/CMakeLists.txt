@@ -12,6 +12,10 @@ add_executable(anchorlab_core_tests
   learning/training_run_test.cpp
   learning/label_store_test.cpp
   learning/label_store_kill_test.cpp
+  learning/decision_kind_test.cpp
+  learning/oracle_labeller_test.cpp
+  learning/mean_similarity_baseline_test.cpp
+  learning/decision_boundary_test.cpp
   pipeline/percept_sequence_test.cpp
   pipeline/run_report_test.cpp
   pipeline/matcher_choice_test.cpp

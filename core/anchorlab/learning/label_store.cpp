@@ -35,7 +35,8 @@ CREATE TABLE decisions (
   frame_time_s REAL NOT NULL,
   percept_id TEXT NOT NULL,
   k_s REAL NOT NULL,
-  created TEXT NOT NULL
+  created TEXT NOT NULL,
+  kind TEXT NOT NULL DEFAULT 'unknown'
 );
 CREATE TABLE labels (
   decision_id INTEGER NOT NULL REFERENCES decisions (id) ON DELETE CASCADE,
@@ -55,7 +56,7 @@ CREATE UNIQUE INDEX labels_one_match ON labels (decision_id) WHERE label = 1;
 // Rows of every decision joined with its candidates, in decision then candidate order.
 constexpr const char* kSelectRowsSql =
     "SELECT d.id, d.annotator, d.session, d.frame_time_s, d.percept_id, l.anchor_id, l.s_class, "
-    "l.s_color, l.s_position, l.s_size, l.s_time, d.k_s, l.label, d.created "
+    "l.s_color, l.s_position, l.s_size, l.s_time, d.k_s, l.label, d.created, d.kind "
     "FROM decisions AS d JOIN labels AS l ON l.decision_id = d.id ORDER BY d.id, l.position";
 
 // A failed SQLite call; the public functions turn it into an InputError naming the file.
@@ -157,8 +158,8 @@ class DecisionWriter {
       : db_(db),
         decision_(db,
                   "INSERT INTO decisions (annotator, session, frame_time_s, percept_id, k_s, "
-                  "created) VALUES (?1, ?2, ?3, ?4, ?5, "
-                  "COALESCE(?6, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')))"),
+                  "created, kind) VALUES (?1, ?2, ?3, ?4, ?5, "
+                  "COALESCE(?6, strftime('%Y-%m-%dT%H:%M:%fZ', 'now')), ?7)"),
         label_(db,
                "INSERT INTO labels (decision_id, position, anchor_id, s_class, s_color, "
                "s_position, s_size, s_time, label) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)") {}
@@ -176,6 +177,7 @@ class DecisionWriter {
     } else {
       decision_.bind(6, created);
     }
+    decision_.bind(7, decision.kind);
     decision_.step();
     const std::int64_t id = sqlite3_last_insert_rowid(db_);
     std::int64_t position = 0;
@@ -202,6 +204,9 @@ class DecisionWriter {
 void validateDecision(const Decision& decision) {
   if (decision.candidates.empty()) {
     throw std::invalid_argument("label store: a decision needs at least one candidate");
+  }
+  if (decision.kind.empty()) {
+    throw std::invalid_argument("label store: a decision needs a kind ('unknown' when unknown)");
   }
   // SQLite stores NaN as NULL, so a non-finite time could not even be written.
   if (!std::isfinite(decision.frame_time_s) || !std::isfinite(decision.k_s)) {
@@ -275,8 +280,8 @@ bool createSchema(sqlite3* db) {
   return true;
 }
 
-// Only reads, so a refused file keeps its bytes.
-void checkLabelStore(sqlite3* db, const std::string& path) {
+// Only reads, so a refused file keeps its bytes. Returns the file's schema version.
+long long checkLabelStore(sqlite3* db, const std::string& path) {
   const std::string not_ours = path + ": not an anchorlab label store";
   std::string version_text;
   try {
@@ -315,6 +320,26 @@ void checkLabelStore(sqlite3* db, const std::string& path) {
                      " is newer than this anchorlab (" +
                      std::to_string(LabelStore::kSchemaVersion) + "); nothing was changed");
   }
+  return version;
+}
+
+// Brings a store of an older schema to this one in one transaction: a killed process leaves
+// it at the old schema, whole, and the next open migrates it again. Re-reads the version
+// inside the transaction, since another process may have migrated it meanwhile.
+void migrate(sqlite3* db, const std::string& path) {
+  Transaction transaction(db);
+  const long long version = checkLabelStore(db, path);
+  if (version >= LabelStore::kSchemaVersion) {
+    return;
+  }
+  if (version == 1) {
+    // Schema 2: the decision's kind; the decisions of before did not know theirs.
+    exec(db, "ALTER TABLE decisions ADD COLUMN kind TEXT NOT NULL DEFAULT 'unknown'");
+  }
+  Statement set(db, "UPDATE meta SET value = ?1 WHERE key = 'schema_version'");
+  set.bind(1, std::to_string(LabelStore::kSchemaVersion));
+  set.step();
+  transaction.commit();
 }
 
 // Changing the journal mode takes an exclusive lock and may answer SQLITE_BUSY without going
@@ -368,6 +393,7 @@ void readRows(sqlite3* db, Visit visit) {
     }
     row.k_s = select.real(11);
     row.label = static_cast<int>(select.integer(12));
+    row.kind = select.text(14);
     visit(std::move(row), select.text(13));
   }
 }
@@ -411,14 +437,16 @@ LabelStore LabelStore::open(const std::string& path) {
   sqlite3* db = database->handle;
   sqlite3_busy_timeout(db, kBusyTimeoutMs);
   const bool empty = checkReadable(db, path);
-  if (!empty) {
-    checkLabelStore(db, path);
-  }
+  // Refuses newer or foreign files before anything could be written.
+  const bool old_schema = !empty && checkLabelStore(db, path) < LabelStore::kSchemaVersion;
   try {
     configure(db);
     // A failure here leaves an empty database, which the next open sets up.
     if (empty && !createSchema(db)) {
       checkLabelStore(db, path);
+    }
+    if (old_schema) {
+      migrate(db, path);
     }
   } catch (const SqliteFailure& failure) {
     throw InputError(path + ": cannot set up the label store (" + failure.what() + ")");
@@ -547,6 +575,7 @@ std::size_t LabelStore::merge(const LabelStore& other) {
         decision.frame_time_s = row.frame_time_s;
         decision.percept_id = std::move(row.percept_id);
         decision.k_s = row.k_s;
+        decision.kind = std::move(row.kind);
         decisions.push_back({row.decision_id, std::move(decision), std::move(created)});
       }
       decisions.back().decision.candidates.push_back(

@@ -31,6 +31,9 @@ struct LabelRow {
   double k_s = 0.0;
   /// 1: the percept is this anchor's object; 0: it is not.
   int label = 0;
+  /// What kind of moment the decision was (learning/decision_kind.hpp: "reappearance",
+  /// "routine", …); "unknown" for decisions of stores older than schema 2 and for people's.
+  std::string kind = "unknown";
 };
 
 /// A decision: the candidates shown for one percept, each with its label (at most one 1).
@@ -40,6 +43,8 @@ struct Decision {
   double frame_time_s = 0.0;
   std::string percept_id;
   double k_s = 0.0;
+  /// What kind of moment it was (see LabelRow::kind); not empty.
+  std::string kind = "unknown";
   struct Candidate {
     std::string anchor_id;
     anchoring::SimilarityVector similarities{};
@@ -51,11 +56,13 @@ struct Decision {
 /// The label store: a SQLite file (WAL journal) holding labelled pairs by decision, with a
 /// schema version. One transaction per decision, so a killed process keeps every decision it
 /// had added. Files of a newer schema, or that are not anchorlab label stores, are refused with
-/// an InputError naming the file, and never written to.
+/// an InputError naming the file, and never written to. A store of an older schema is
+/// migrated in place when opened, in one transaction (schema 1 → 2 adds the decisions' `kind`,
+/// "unknown" for the rows it held).
 class LabelStore {
  public:
   /// The schema version this build writes and reads.
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
 
   /// Opens (creating when absent; an empty file or schema-less SQLite database is set up as a new
   /// store) the store at `path`. Throws InputError for a corrupt file, a SQLite file that is not
@@ -82,12 +89,13 @@ class LabelStore {
   std::size_t rowCount() const;
 
   /// Writes every row as CSV (header: decision_id,annotator,session,frame_time_s,percept_id,
-  /// anchor_id,s_class,s_color,s_position,s_size,s_time,k_s,label) through a temporary file.
+  /// anchor_id,s_class,s_color,s_position,s_size,s_time,k_s,label,kind) through a temporary file.
   /// LF line ends, RFC 4180 quoting; numbers in the shortest form that reads back bit for bit,
   /// whatever the C locale. Throws InputError when it cannot write, or `csv_path` is the store.
   void exportCsv(const std::string& csv_path) const;
   /// Adds the decisions of a CSV file written by exportCsv (rows grouped by their decision_id;
-  /// new ids are assigned). All or nothing: a malformed row (reported as "FILE:LINE: column:
+  /// new ids are assigned). Files of older builds, without the last column `kind`, are read
+  /// too; their decisions get kind "unknown". All or nothing: a malformed row (reported as "FILE:LINE: column:
   /// problem") adds nothing. Returns the number of decisions added.
   std::size_t importCsv(const std::string& csv_path);
   /// Adds every decision of another store (new ids, creation times kept), all or nothing.

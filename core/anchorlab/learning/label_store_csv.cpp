@@ -30,20 +30,24 @@ enum Column : std::size_t {
   kFirstSimilarity,  // s_class, then s_color, s_position, s_size, s_time
   kKs = kFirstSimilarity + anchoring::kFeatureCount,
   kLabel,
+  kKind,  // since schema 2; CSV files of older builds end at kLabel
   kColumnCount
 };
+// Columns of the CSV files that older builds (label store schema 1) wrote.
+constexpr std::size_t kOldColumnCount = kKind;
 
 const std::array<std::string, kColumnCount>& columnNames() {
   static const std::array<std::string, kColumnCount> names = {
       "decision_id", "annotator",  "session", "frame_time_s", "percept_id", "anchor_id", "s_class",
-      "s_color",     "s_position", "s_size",  "s_time",       "k_s",        "label"};
+      "s_color",     "s_position", "s_size",  "s_time",       "k_s",        "label", "kind"};
   return names;
 }
 
-std::string headerLine() {
+/// The header of the first `columns` columns.
+std::string headerLine(std::size_t columns = kColumnCount) {
   std::string line;
-  for (const std::string& name : columnNames()) {
-    line += (line.empty() ? "" : ",") + name;
+  for (std::size_t c = 0; c < columns; ++c) {
+    line += (line.empty() ? "" : ",") + columnNames()[c];
   }
   return line;
 }
@@ -246,6 +250,8 @@ void LabelStore::exportCsv(const std::string& csv_path) const {
     appendNumber(out, row.k_s);
     out += ',';
     out += row.label == 1 ? '1' : '0';
+    out += ',';
+    appendText(out, row.kind);
     out += '\n';
   }
   writeFileAtomically(csv_path, out);
@@ -274,9 +280,12 @@ std::size_t LabelStore::importCsv(const std::string& csv_path) {
   for (const CsvField& field : record) {
     found += (found.empty() ? "" : ",") + field.text;
   }
-  if (found != headerLine() || record.size() != kColumnCount) {
+  const std::size_t columns = record.size();
+  if ((found != headerLine() || columns != kColumnCount) &&
+      (found != headerLine(kOldColumnCount) || columns != kOldColumnCount)) {
     throw InputError(csv_path + ":" + std::to_string(record.front().line) + ": header: expected '" +
-                     headerLine() + "', found '" + found + "'");
+                     headerLine() + "' (or, from older builds, without ',kind'), found '" + found +
+                     "'");
   }
 
   const RowParser parse(csv_path);
@@ -284,9 +293,9 @@ std::size_t LabelStore::importCsv(const std::string& csv_path) {
   std::unordered_map<std::int64_t, std::size_t> index_of;
   while (reader.next(record)) {
     const std::size_t line = record.front().line;
-    if (record.size() != kColumnCount) {
+    if (record.size() != columns) {
       throw InputError(csv_path + ":" + std::to_string(line) + ": expected " +
-                       std::to_string(kColumnCount) + " fields, found " +
+                       std::to_string(columns) + " fields, found " +
                        std::to_string(record.size()));
     }
     const std::int64_t csv_id = parse.integer(record[kDecisionId], kDecisionId);
@@ -296,6 +305,12 @@ std::size_t LabelStore::importCsv(const std::string& csv_path) {
     fields.frame_time_s = parse.number(record[kFrameTime], kFrameTime);
     fields.percept_id = record[kPerceptId].text;
     fields.k_s = parse.number(record[kKs], kKs);
+    if (columns == kColumnCount) {
+      fields.kind = record[kKind].text;
+      if (fields.kind.empty()) {
+        parse.fail(record[kKind], kKind, "empty; 'unknown' when the kind is not known");
+      }
+    }
     Decision::Candidate candidate;
     candidate.anchor_id = record[kAnchorId].text;
     for (std::size_t f = 0; f < candidate.similarities.size(); ++f) {
@@ -319,7 +334,8 @@ std::size_t LabelStore::importCsv(const std::string& csv_path) {
           {fields.session == d.session, kSession},
           {fields.frame_time_s == d.frame_time_s, kFrameTime},
           {fields.percept_id == d.percept_id, kPerceptId},
-          {fields.k_s == d.k_s, kKs}};
+          {fields.k_s == d.k_s, kKs},
+          {fields.kind == d.kind, columns == kColumnCount ? kKind : kKs}};
       for (const auto& [same, column] : checks) {
         if (!same) {
           parse.fail(record[column], column,

@@ -32,6 +32,9 @@ void checkPlan(const std::vector<LabelledPair>& pairs, const TrainingPlan& plan)
       !(evaluation.train_fraction > 0.0 && evaluation.train_fraction < 1.0)) {
     throw std::invalid_argument("train fraction must be in (0, 1)");
   }
+  if (evaluation.method == Evaluation::Method::kHeldOut && evaluation.held_out.empty()) {
+    throw std::invalid_argument("no held-out pairs to test on");
+  }
 }
 
 // The step counter behind Progress: polls for cancel before each model and reports the
@@ -86,10 +89,14 @@ std::string percentOf(double fraction) {
 std::vector<TrainingResult> runHoldout(const std::vector<LabelledPair>& pairs,
                                        const TrainingPlan& plan, Progress* progress) {
   const Evaluation& evaluation = plan.evaluation;
-  const Split split = splitPairs(pairs, evaluation.train_fraction, evaluation.seed);
-  const std::string note = percentOf(evaluation.train_fraction) + " % of " +
-                           std::to_string(pairs.size()) + " pairs, split seed " +
-                           std::to_string(evaluation.seed);
+  const bool held_out = evaluation.method == Evaluation::Method::kHeldOut;
+  const Split split = held_out ? Split{pairs, evaluation.held_out}
+                               : splitPairs(pairs, evaluation.train_fraction, evaluation.seed);
+  const std::string note =
+      held_out ? "all " + std::to_string(pairs.size()) + " pairs; tested on " +
+                     std::to_string(evaluation.held_out.size()) + " held-out pairs"
+               : percentOf(evaluation.train_fraction) + " % of " + std::to_string(pairs.size()) +
+                     " pairs, split seed " + std::to_string(evaluation.seed);
   Steps steps(progress, plan.kinds.size() * plan.feature_sets.size());
   std::vector<TrainingResult> results;
   for (MatcherKind kind : plan.kinds) {
@@ -190,8 +197,21 @@ std::vector<std::vector<std::size_t>> foldIndices(std::size_t count, int k, std:
 std::vector<TrainingResult> runTraining(const std::vector<LabelledPair>& pairs,
                                         const TrainingPlan& plan, Progress* progress) {
   checkPlan(pairs, plan);
-  return plan.evaluation.method == Evaluation::Method::kHoldout ? runHoldout(pairs, plan, progress)
-                                                                : runKFold(pairs, plan, progress);
+  return plan.evaluation.method == Evaluation::Method::kKFold ? runKFold(pairs, plan, progress)
+                                                              : runHoldout(pairs, plan, progress);
+}
+
+std::vector<LabelledPair> testPairsOf(const std::vector<LabelledPair>& pairs,
+                                      const Evaluation& evaluation) {
+  switch (evaluation.method) {
+    case Evaluation::Method::kHoldout:
+      return splitPairs(pairs, evaluation.train_fraction, evaluation.seed).test;
+    case Evaluation::Method::kKFold:
+      return pairs;
+    case Evaluation::Method::kHeldOut:
+      break;
+  }
+  return evaluation.held_out;
 }
 
 anchoring::MatcherMetadata metadataOf(const TrainingResult& result, const std::string& sources) {

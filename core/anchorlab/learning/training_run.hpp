@@ -24,6 +24,9 @@ struct Evaluation {
     /// on the others, and the counts are summed over the folds. The model kept is then trained
     /// on all pairs. Folds are not stratified by label, like splitPairs.
     kKFold,
+    /// Train on all pairs, test on `held_out` (labels from inputs the training never saw, e.g.
+    /// other scenario variants and seeds). The model kept is the one trained on all pairs.
+    kHeldOut,
   };
   Method method = Method::kHoldout;
   /// Holdout only: fraction of the pairs that train, in (0, 1).
@@ -32,7 +35,14 @@ struct Evaluation {
   int folds = 5;
   /// Seed of the shuffle behind the split or the folds.
   std::uint64_t seed = 1;
+  /// Held-out only: the test pairs (not empty).
+  std::vector<LabelledPair> held_out;
 };
+
+/// The pairs a plan's models are tested on: the test part of the split (holdout), every pair
+/// (k-fold, each by the model that did not train on it) or `held_out`.
+std::vector<LabelledPair> testPairsOf(const std::vector<LabelledPair>& pairs,
+                                      const Evaluation& evaluation);
 
 /// What to train: every kind with every feature set, measured by `evaluation`.
 struct TrainingPlan {

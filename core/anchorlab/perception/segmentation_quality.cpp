@@ -53,6 +53,28 @@ int majorityObject(const sensing::FrameTruth& truth, const Segment& segment) {
   return best == 0 ? -1 : static_cast<int>(best) - 1;
 }
 
+std::vector<int> coveredObjects(const sensing::FrameTruth& truth, const Segment& segment,
+                                double min_fraction) {
+  std::vector<std::size_t> counts(truth.object_ids.size() + 1, 0);
+  for (const int index : segment.pixel_indices) {
+    const std::uint16_t id =
+        truth.instance.at<std::uint16_t>(index / truth.instance.cols, index % truth.instance.cols);
+    if (id < counts.size()) {
+      ++counts[id];
+    }
+  }
+  const int majority = majorityObject(truth, segment);
+  const double needed = min_fraction * static_cast<double>(segment.pixel_indices.size());
+  std::vector<int> covered;
+  for (std::size_t id = 1; id < counts.size(); ++id) {
+    const int object = static_cast<int>(id) - 1;
+    if (object != majority && counts[id] > 0 && static_cast<double>(counts[id]) >= needed) {
+      covered.push_back(object);
+    }
+  }
+  return covered;
+}
+
 SegmentationQuality scoreSegmentation(const sensing::RgbdFrame& frame,
                                       const std::vector<Segment>& segments,
                                       const QualityParams& params) {

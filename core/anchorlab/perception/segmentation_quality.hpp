@@ -59,4 +59,10 @@ SegmentationQuality scoreSegmentation(const sensing::RgbdFrame& frame,
 /// `truth.object_ids`, or -1 when most are background.
 int majorityObject(const sensing::FrameTruth& truth, const Segment& segment);
 
+/// The ground-truth objects other than the majority one that make up at least `min_fraction`
+/// (in (0, 1]) of `segment`'s pixels: the objects a merged segment also covers. Indices into
+/// `truth.object_ids`, ascending; empty for a clean segment.
+std::vector<int> coveredObjects(const sensing::FrameTruth& truth, const Segment& segment,
+                                double min_fraction = 0.1);
+
 }  // namespace anchorlab::perception

@@ -3,6 +3,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/stopwatch.hpp>
+#include <anchorlab/perception/segmentation_quality.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 
 namespace anchorlab::pipeline {
@@ -38,6 +39,15 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     for (std::size_t i = 0; i < rgbd.truth.object_ids.size(); ++i) {
       frame.truth_visibility[rgbd.truth.object_ids[i]] =
           i < rgbd.truth.visible_fraction.size() ? rgbd.truth.visible_fraction[i] : 0.0;
+    }
+    frame.truth_merged.clear();
+    if (!rgbd.truth.empty() && !rgbd.truth.instance.empty()) {
+      for (std::size_t i = 0; i < result.percepts.size() && i < result.segments.size(); ++i) {
+        for (const int object : perception::coveredObjects(rgbd.truth, result.segments[i])) {
+          frame.truth_merged[result.percepts[i].id].push_back(
+              rgbd.truth.object_ids[static_cast<std::size_t>(object)]);
+        }
+      }
     }
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());

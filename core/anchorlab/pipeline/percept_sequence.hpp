@@ -22,6 +22,10 @@ struct PerceptFrame {
   /// its silhouette in view (visible pixels / pixels of its unoccluded silhouette, 0 hidden,
   /// 1 fully in view), object id → fraction. Empty without ground truth.
   std::map<std::string, double> truth_visibility;
+  /// Where the input knows it (the simulator, perceived by segmentation): percept id → the
+  /// other ground-truth objects its segment also covers (≥ 10 % of its pixels each; see
+  /// perception::coveredObjects), for percepts of merged segments only. Oracle masks never merge.
+  std::map<std::string, std::vector<std::string>> truth_merged;
   /// The images, cloud and outlines of the frame, when the source was asked for them
   /// (PerceptSource::setFrameViews); null otherwise.
   std::shared_ptr<const FrameView> view;

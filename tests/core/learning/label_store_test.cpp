@@ -7,14 +7,14 @@ using namespace test;
 
 TEST_F(LabelStoreTest, CreatesTheSchema) {
   const std::string file = makeStore("new.sqlite", 0);
-  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "1");
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
   EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'application'"),
             "anchorlab-labels");
   EXPECT_EQ(queryText(file, "PRAGMA journal_mode"), "wal");
   EXPECT_EQ(queryText(file,
                       "SELECT group_concat(name, ',') FROM (SELECT name FROM "
                       "pragma_table_info('decisions') ORDER BY cid)"),
-            "id,annotator,session,frame_time_s,percept_id,k_s,created");
+            "id,annotator,session,frame_time_s,percept_id,k_s,created,kind");
   EXPECT_EQ(queryText(file,
                       "SELECT group_concat(name, ',') FROM (SELECT name FROM "
                       "pragma_table_info('labels') ORDER BY cid)"),
@@ -169,7 +169,7 @@ TEST_F(LabelStoreTest, CsvRoundTripIsExact) {
   const std::string csv = readBytes(path("labels.csv"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "decision_id,annotator,session,frame_time_s,percept_id,anchor_id,s_class,s_color,"
-            "s_position,s_size,s_time,k_s,label");
+            "s_position,s_size,s_time,k_s,label,kind");
   LabelStore copy = LabelStore::open(path("copy.sqlite"));
   EXPECT_EQ(copy.importCsv(path("labels.csv")), 40u);
   EXPECT_EQ(copy.decisionCount(), 40u);
@@ -223,9 +223,11 @@ TEST_F(LabelStoreTest, CsvKeepsTrickyText) {
 }
 
 TEST_F(LabelStoreTest, MalformedCsvIsReportedAndAddsNothing) {
+  // The CSV of older builds (no kind column), which is still read.
   const std::string header =
       "decision_id,annotator,session,frame_time_s,percept_id,anchor_id,s_class,s_color,"
       "s_position,s_size,s_time,k_s,label\n";
+  const std::string new_header = header.substr(0, header.size() - 1) + ",kind";
   const std::string good1 = "7,oracle,s,1.5,p1,a1,1,0.5,0.25,0.75,0.125,2,1\n";
   const std::string good2 = "7,oracle,s,1.5,p1,a2,0,0.5,0.25,0.75,0.125,2,0\n";
   const std::string file = path("bad.csv");
@@ -234,10 +236,16 @@ TEST_F(LabelStoreTest, MalformedCsvIsReportedAndAddsNothing) {
     std::string message;  // after "FILE:"
   };
   const std::vector<Case> cases = {
-      {"", "1: empty file; expected the header " + header.substr(0, header.size() - 1)},
-      {"decision_id,annotator\n" + good1, "1: header: expected '" +
-                                              header.substr(0, header.size() - 1) +
-                                              "', found 'decision_id,annotator'"},
+      {"", "1: empty file; expected the header " + new_header},
+      {"decision_id,annotator\n" + good1,
+       "1: header: expected '" + new_header +
+           "' (or, from older builds, without ',kind'), found 'decision_id,annotator'"},
+      {new_header + "\n" + good1, "2: expected 14 fields, found 13"},
+      {new_header + "\n7,oracle,s,1.5,p1,a1,1,0.5,0.25,0.75,0.125,2,1,\n",
+       "2: column kind: empty; 'unknown' when the kind is not known"},
+      {new_header + "\n7,oracle,s,1.5,p1,a1,1,0.5,0.25,0.75,0.125,2,1,twins\n" +
+           "7,oracle,s,1.5,p1,a2,0,0.5,0.25,0.75,0.125,2,0,routine\n",
+       "3: column kind: differs from line 2 of decision 7"},
       {header + good1 + "7,oracle,s,1.5,p1,a2,0,0.5\n", "3: expected 13 fields, found 8"},
       {header + good1 + "7,oracle,s,1.5,p1,a2,0,half,0.25,0.75,0.125,2,0\n",
        "3: column s_color: 'half' is not a finite number"},
@@ -271,10 +279,101 @@ TEST_F(LabelStoreTest, MalformedCsvIsReportedAndAddsNothing) {
   expectSameRows(before, store.rows());
   EXPECT_EQ(errorOf([&] { store.importCsv(path("missing.csv")); }).rfind(path("missing.csv"), 0),
             0u);
-  // The good rows alone form one decision of two candidates.
+  // The good rows alone form one decision of two candidates; an old file's kind is unknown.
   writeBytes(file, header + good1 + "\n" + good2);
   EXPECT_EQ(store.importCsv(file), 1u);
   EXPECT_EQ(store.rowCount(), before.size() + 2);
+  EXPECT_EQ(store.rows().back().kind, "unknown");
+}
+
+TEST_F(LabelStoreTest, CsvWithAndWithoutTheKindColumn) {
+  const std::string old_header =
+      "decision_id,annotator,session,frame_time_s,percept_id,anchor_id,s_class,s_color,"
+      "s_position,s_size,s_time,k_s,label";
+  writeBytes(path("old.csv"), old_header + "\n3,oracle,s,1.5,p1,a1,1,0.5,0.25,0.75,0.125,2,1\n" +
+                                  "3,oracle,s,1.5,p1,a2,0,0.5,0.25,0.75,0.125,2,0\n");
+  writeBytes(path("new.csv"),
+             old_header + ",kind\n4,oracle,s,2.5,p1,a1,1,0.5,0.25,0.75,0.125,2,1,twins\n" +
+                 "4,oracle,s,2.5,p1,a2,0,0.5,0.25,0.75,0.125,2,0,twins\n" +
+                 "5,oracle,s,2.5,p2,a2,0,0.5,0.25,0.75,0.125,2,0,\"merge-split\"\n");
+  LabelStore store = LabelStore::open(path("labels.sqlite"));
+  EXPECT_EQ(store.importCsv(path("old.csv")), 1u);
+  EXPECT_EQ(store.importCsv(path("new.csv")), 2u);
+  const std::vector<LabelRow> rows = store.rows();
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].kind, "unknown");
+  EXPECT_EQ(rows[1].kind, "unknown");
+  EXPECT_EQ(rows[2].kind, "twins");
+  EXPECT_EQ(rows[3].kind, "twins");
+  EXPECT_EQ(rows[4].kind, "merge-split");
+  // Exported again, every row carries its kind.
+  store.exportCsv(path("again.csv"));
+  const std::string again = readBytes(path("again.csv"));
+  EXPECT_NE(again.find(",0.125,2,1,unknown\n"), std::string::npos) << again;
+  EXPECT_NE(again.find(",0.125,2,0,merge-split\n"), std::string::npos) << again;
+}
+
+// A store as anchorlab schema 1 wrote it, made with the plain sqlite3 API.
+void makeSchemaOneStore(const std::string& file) {
+  execSql(file, R"sql(
+PRAGMA journal_mode = WAL;
+CREATE TABLE meta (key TEXT PRIMARY KEY NOT NULL, value TEXT NOT NULL);
+CREATE TABLE decisions (id INTEGER PRIMARY KEY AUTOINCREMENT, annotator TEXT NOT NULL,
+  session TEXT NOT NULL, frame_time_s REAL NOT NULL, percept_id TEXT NOT NULL, k_s REAL NOT NULL,
+  created TEXT NOT NULL);
+CREATE TABLE labels (decision_id INTEGER NOT NULL REFERENCES decisions (id) ON DELETE CASCADE,
+  position INTEGER NOT NULL, anchor_id TEXT NOT NULL, s_class REAL NOT NULL,
+  s_color REAL NOT NULL, s_position REAL NOT NULL, s_size REAL NOT NULL, s_time REAL NOT NULL,
+  label INTEGER NOT NULL CHECK (label IN (0, 1)), PRIMARY KEY (decision_id, position));
+CREATE UNIQUE INDEX labels_one_match ON labels (decision_id) WHERE label = 1;
+INSERT INTO meta VALUES ('schema_version', '1'), ('application', 'anchorlab-labels');
+INSERT INTO decisions VALUES (1, 'oracle', 's1', 0.5, 'p0', 10, '2026-01-01T00:00:00.000Z'),
+  (2, 'Ada', 's1', 1.5, 'p3', 2, '2026-01-01T00:00:01.000Z');
+INSERT INTO labels VALUES (1, 0, 'cup-1', 0.9, 0.8, 0.7, 0.6, 0.5, 1),
+  (1, 1, 'cup-2', 0.4, 0.3, 0.2, 0.1, 0.5, 0), (2, 0, 'cup-2', 0.25, 0.5, 0.75, 1, 0.125, 0);
+)sql");
+}
+
+TEST_F(LabelStoreTest, SchemaOneIsMigratedInPlaceKeepingItsRows) {
+  const std::string file = path("old.sqlite");
+  makeSchemaOneStore(file);
+  {
+    LabelStore store = LabelStore::open(file);
+    const std::vector<LabelRow> rows = store.rows();
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[0].anchor_id, "cup-1");
+    EXPECT_EQ(rows[0].label, 1);
+    EXPECT_DOUBLE_EQ(rows[0].similarities[2], 0.7);
+    EXPECT_EQ(rows[2].annotator, "Ada");
+    EXPECT_DOUBLE_EQ(rows[2].similarities[4], 0.125);
+    for (const LabelRow& row : rows) {
+      EXPECT_EQ(row.kind, "unknown");
+    }
+    // New decisions carry their kind next to the old ones; ids go on from the old ones.
+    Decision decision = numberedDecision(0);
+    decision.kind = "twins";
+    EXPECT_EQ(store.addDecision(decision), 3);
+    EXPECT_EQ(store.rows().back().kind, "twins");
+  }
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(queryText(file, "SELECT group_concat(kind, ',') FROM decisions"),
+            "unknown,unknown,twins");
+  EXPECT_EQ(queryText(file, "SELECT created FROM decisions WHERE id = 2"),
+            "2026-01-01T00:00:01.000Z");
+  // Opening the migrated store again changes nothing.
+  EXPECT_EQ(LabelStore::open(file).decisionCount(), 3u);
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+}
+
+TEST_F(LabelStoreTest, AFailedMigrationLeavesTheOldSchema) {
+  const std::string file = path("old.sqlite");
+  makeSchemaOneStore(file);
+  // A column of that name already there makes the ALTER fail inside the transaction.
+  execSql(file, "CREATE TABLE kind_probe (x); ALTER TABLE decisions ADD COLUMN kind TEXT;");
+  const std::string message = errorOf([&] { LabelStore::open(file); });
+  EXPECT_EQ(message.rfind(file + ": cannot set up the label store (", 0), 0u) << message;
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "1");
+  EXPECT_EQ(queryText(file, "SELECT count(*) FROM labels"), "3");
 }
 
 TEST_F(LabelStoreTest, MergeAddsTheOtherStore) {
@@ -329,10 +428,10 @@ TEST_F(LabelStoreTest, CorruptFilesAreRefusedAndLeftAlone) {
 
 TEST_F(LabelStoreTest, NewerSchemaIsRefusedAndLeftAlone) {
   const std::string file = makeStore("newer.sqlite", 3);
-  execSql(file, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+  execSql(file, "UPDATE meta SET value = '3' WHERE key = 'schema_version'");
   const std::string bytes = readBytes(file);
   EXPECT_EQ(errorOf([&] { LabelStore::open(file); }),
-            file + ": label store schema 2 is newer than this anchorlab (1); nothing was changed");
+            file + ": label store schema 3 is newer than this anchorlab (2); nothing was changed");
   EXPECT_EQ(readBytes(file), bytes);
 }
 

@@ -75,6 +75,8 @@ inline Decision numberedDecision(int i) {
   decision.frame_time_s = 0.1 * i;
   decision.percept_id = "p" + std::to_string(i);
   decision.k_s = 1.0 / (i + 3);
+  const char* const kinds[] = {"reappearance", "routine", "unknown", "merge-split"};
+  decision.kind = kinds[i % 4];
   const int candidates = 1 + i % 3;
   for (int c = 0; c < candidates; ++c) {
     Decision::Candidate candidate;
@@ -108,6 +110,7 @@ inline void expectRowsOf(const Decision& decision, const std::vector<LabelRow>& 
       EXPECT_TRUE(sameBits(row.similarities[f], candidate.similarities[f])) << "feature " << f;
     }
     EXPECT_EQ(row.label, candidate.label);
+    EXPECT_EQ(row.kind, decision.kind);
   }
 }
 
@@ -127,6 +130,7 @@ inline void expectSameRows(const std::vector<LabelRow>& a, const std::vector<Lab
     }
     EXPECT_TRUE(sameBits(a[i].k_s, b[i].k_s));
     EXPECT_EQ(a[i].label, b[i].label);
+    EXPECT_EQ(a[i].kind, b[i].kind);
     if (i > 0) {
       EXPECT_EQ(a[i].decision_id == a[i - 1].decision_id, b[i].decision_id == b[i - 1].decision_id);
     }
