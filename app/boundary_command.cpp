@@ -59,10 +59,14 @@ int boundaryCommand(const QStringList& arguments) {
     const std::shared_ptr<const anchoring::Matcher> matcher =
         pipeline::chooseMatcher(choice, stage.rule_matcher);
     const std::string out = parser.value("out").toStdString();
-    const std::string title =
-        choice == "default" || choice == "rule"
-            ? choice + ": " + matcher->description()
-            : std::filesystem::path(choice).filename().string() + ": " + matcher->description();
+    // The picture is narrow: the matcher's name and kind, without its file and feature list.
+    std::string kind = matcher->description();
+    kind =
+        kind.substr(0, kind.find("), ") == std::string::npos ? kind.size() : kind.find("), ") + 1);
+    const std::string title = (choice == "default" || choice == "rule"
+                                   ? choice
+                                   : std::filesystem::path(choice).filename().string()) +
+                              ": " + kind;
     learning::DecisionBoundary(params).writePng(*matcher, title, out);
     std::printf("drew %s to %s\n", matcher->description().c_str(), out.c_str());
     return 0;

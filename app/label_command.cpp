@@ -86,8 +86,8 @@ int labelCommand(const QStringList& arguments) {
                     "N", "0"});
   parser.addOption({"first-game", "Number of the first shell game (default 1).", "G", "1"});
   parser.addOption({"seed", "Overrides the scenarios' seeds (before the variants).", "S"});
-  parser.addOption({"perception", "pcl (default: as a run sees them) or oracle (true masks).",
-                    "pcl|oracle"});
+  parser.addOption(
+      {"perception", "pcl (default: as a run sees them) or oracle (true masks).", "pcl|oracle"});
   parser.addOption({"routine-stride",
                     "Label routine decisions on every N-th frame only (default 10).", "N", "10"});
   parser.addOption({"balance",
@@ -158,15 +158,14 @@ int labelCommand(const QStringList& arguments) {
       const learning::OracleLabeller labeller(these, params.anchoring, matcher);
       const std::unique_ptr<pipeline::PerceptSource> source =
           scenarioSource(input, std::nullopt, params, perception);
-      const std::string session = input.name + " seed " + std::to_string(input.seed) + " " +
-                                  perception_kind;
+      const std::string session =
+          input.name + " seed " + std::to_string(input.seed) + " " + perception_kind;
       // A fresh reasoner per input, as a run of it would have.
       const std::shared_ptr<pipeline::Reasoner> reasoner = reasonerFrom(parser, params.reasoning);
       const auto counts = labeller.label(*source, store, session, reasoner.get());
-      std::printf(
-          "%-40s %4zu frames %5zu decisions %6zu pairs (%zu positive, %zu reappearances)\n",
-          session.c_str(), counts.frames, counts.decisions, counts.rows, counts.positives,
-          counts.reappearances);
+      std::printf("%-40s %4zu frames %5zu decisions %6zu pairs (%zu positive, %zu reappearances)\n",
+                  session.c_str(), counts.frames, counts.decisions, counts.rows, counts.positives,
+                  counts.reappearances);
       std::fflush(stdout);
       add(total, counts);
     }
@@ -177,8 +176,8 @@ int labelCommand(const QStringList& arguments) {
     std::printf(
         "added %zu decisions, %zu pairs (%zu positive; %zu negatives left out to balance) to "
         "%s, which now holds %zu pairs\nadded by kind: %s\n",
-        total.decisions, total.rows, total.positives, total.negatives_dropped,
-        store.path().c_str(), store.rowCount(), kinds.empty() ? "none" : kinds.c_str());
+        total.decisions, total.rows, total.positives, total.negatives_dropped, store.path().c_str(),
+        store.rowCount(), kinds.empty() ? "none" : kinds.c_str());
     if (parser.isSet("csv")) {
       store.exportCsv(parser.value("csv").toStdString());
       std::printf("exported %s\n", qPrintable(parser.value("csv")));

@@ -221,12 +221,15 @@ int trainCommand(const QStringList& arguments) {
         std::printf("saved %s: %s\n", path.c_str(), result.matcher->description().c_str());
         if (parser.isSet("boundary") && to_save.size() == 1) {
           const std::string picture = parser.value("boundary").toStdString();
-          learning::DecisionBoundary({}).writePng(*result.matcher, path.filename().string(),
-                                                  picture);
+          const std::string description = result.matcher->description();
+          const std::size_t cut = description.find("), ");
+          const std::string title =
+              path.filename().string() + ": " +
+              (cut == std::string::npos ? description : description.substr(0, cut + 1));
+          learning::DecisionBoundary({}).writePng(*result.matcher, title, picture);
           std::printf("drew its decision boundary to %s\n", picture.c_str());
         }
       }
-
     }
     return 0;
   } catch (const std::exception& e) {

@@ -22,7 +22,9 @@ constexpr int kBottom = 60;
 const cv::Scalar kInk(0, 0, 0);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-bool inUnit(double value) { return value >= 0.0 && value <= 1.0; }
+bool inUnit(double value) {
+  return value >= 0.0 && value <= 1.0;
+}
 
 }  // namespace
 
@@ -43,8 +45,7 @@ cv::Mat DecisionBoundary::scores(const anchoring::Matcher& matcher) const {
   grid.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   for (int row = 0; row < n; ++row) {
     // Pixel centres, so both ends of each range are half a pixel inside.
-    const double time =
-        params_.time_max - (row + 0.5) / n * (params_.time_max - params_.time_min);
+    const double time = params_.time_max - (row + 0.5) / n * (params_.time_max - params_.time_min);
     for (int col = 0; col < n; ++col) {
       const double position =
           params_.position_min + (col + 0.5) / n * (params_.position_max - params_.position_min);
@@ -76,10 +77,13 @@ cv::Mat DecisionBoundary::draw(const anchoring::Matcher& matcher, const std::str
     for (int col = 0; col < n; ++col) {
       const double s = score.at<double>(row, col);
       const double strength = std::min(1.0, std::abs(s) / params_.score_scale);
-      // Pale near the boundary, saturated far from it; green matches, red does not.
-      const auto fade = static_cast<unsigned char>(235.0 - 150.0 * strength);
-      image.at<cv::Vec3b>(kTop + row, kLeft + col) =
-          s > 0.0 ? cv::Vec3b(fade, 200, fade) : cv::Vec3b(fade, fade, 220);
+      // From near-white at the boundary to saturated green (match) or red (no match), BGR.
+      const cv::Vec3d pale(240, 240, 240);
+      const cv::Vec3d full = s > 0.0 ? cv::Vec3d(60, 170, 60) : cv::Vec3d(70, 70, 210);
+      const cv::Vec3d colour = pale + (full - pale) * strength;
+      image.at<cv::Vec3b>(kTop + row, kLeft + col) = cv::Vec3b(
+          cv::saturate_cast<unsigned char>(colour[0]), cv::saturate_cast<unsigned char>(colour[1]),
+          cv::saturate_cast<unsigned char>(colour[2]));
     }
   }
   // The 0 contour: pixels whose right or lower neighbour has the other sign.
@@ -114,7 +118,7 @@ cv::Mat DecisionBoundary::draw(const anchoring::Matcher& matcher, const std::str
   cv::putText(label, "time similarity", {2, 15}, kFont, 0.5, kInk, 1, cv::LINE_AA);
   cv::rotate(label, label, cv::ROTATE_90_COUNTERCLOCKWISE);
   label.copyTo(image(cv::Rect(4, kTop + n / 2 - 65, label.cols, label.rows)));
-  cv::putText(image, title, {8, 18}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+  cv::putText(image, title, {8, 18}, kFont, 0.4, kInk, 1, cv::LINE_AA);
   std::snprintf(text, sizeof text, "class, colour, size = %.2f; green: match; black: score 0",
                 params_.fixed_similarity);
   cv::putText(image, text, {8, 38}, kFont, 0.4, kInk, 1, cv::LINE_AA);

@@ -29,8 +29,8 @@ enum class DecisionKind {
 
 /// Every kind, in precedence order (the first that applies is the decision's kind).
 constexpr std::array<DecisionKind, 7> kDecisionKinds = {
-    DecisionKind::kMergeSplit,       DecisionKind::kMovedWhileHidden, DecisionKind::kReappearance,
-    DecisionKind::kTwins,            DecisionKind::kPartialOcclusion, DecisionKind::kLightChange,
+    DecisionKind::kMergeSplit, DecisionKind::kMovedWhileHidden, DecisionKind::kReappearance,
+    DecisionKind::kTwins,      DecisionKind::kPartialOcclusion, DecisionKind::kLightChange,
     DecisionKind::kRoutine};
 
 /// "merge-split", "moved-while-hidden", "reappearance", "twins", "partial-occlusion",

@@ -95,8 +95,8 @@ class LabelStore {
   void exportCsv(const std::string& csv_path) const;
   /// Adds the decisions of a CSV file written by exportCsv (rows grouped by their decision_id;
   /// new ids are assigned). Files of older builds, without the last column `kind`, are read
-  /// too; their decisions get kind "unknown". All or nothing: a malformed row (reported as "FILE:LINE: column:
-  /// problem") adds nothing. Returns the number of decisions added.
+  /// too; their decisions get kind "unknown". All or nothing: a malformed row (reported as
+  /// "FILE:LINE: column: problem") adds nothing. Returns the number of decisions added.
   std::size_t importCsv(const std::string& csv_path);
   /// Adds every decision of another store (new ids, creation times kept), all or nothing.
   /// Returns the count. Throws InputError when `other` is this store's file.

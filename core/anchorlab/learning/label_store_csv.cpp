@@ -39,7 +39,7 @@ constexpr std::size_t kOldColumnCount = kKind;
 const std::array<std::string, kColumnCount>& columnNames() {
   static const std::array<std::string, kColumnCount> names = {
       "decision_id", "annotator",  "session", "frame_time_s", "percept_id", "anchor_id", "s_class",
-      "s_color",     "s_position", "s_size",  "s_time",       "k_s",        "label", "kind"};
+      "s_color",     "s_position", "s_size",  "s_time",       "k_s",        "label",     "kind"};
   return names;
 }
 
@@ -295,8 +295,7 @@ std::size_t LabelStore::importCsv(const std::string& csv_path) {
     const std::size_t line = record.front().line;
     if (record.size() != columns) {
       throw InputError(csv_path + ":" + std::to_string(line) + ": expected " +
-                       std::to_string(columns) + " fields, found " +
-                       std::to_string(record.size()));
+                       std::to_string(columns) + " fields, found " + std::to_string(record.size()));
     }
     const std::int64_t csv_id = parse.integer(record[kDecisionId], kDecisionId);
     Decision fields;

@@ -227,8 +227,8 @@ OracleLabeller::Counts OracleLabeller::label(pipeline::PerceptSource& source, La
       }
     }
   }
-  counts.negatives_dropped = balance(decisions, params_.max_negatives_per_positive,
-                                     params_.seed ^ hashText(session));
+  counts.negatives_dropped =
+      balance(decisions, params_.max_negatives_per_positive, params_.seed ^ hashText(session));
   counts.reappearances = reappearances;
   for (const Decision& decision : decisions) {
     store.addDecision(decision);

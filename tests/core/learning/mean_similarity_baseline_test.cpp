@@ -17,9 +17,9 @@ TEST(MeanSimilarityBaselineTest, MatchesAboveTheMean) {
 
 TEST(MeanSimilarityBaselineTest, CountsAgainstTheLabels) {
   const std::vector<LabelledPair> pairs = {
-      {{1, 1, 1, 1, 1}, 1},  // true positive
-      {{1, 1, 1, 1, 1}, 0},  // false positive: a twin the mean cannot tell apart
-      {{0, 0, 0, 0, 0}, 0},  // true negative
+      {{1, 1, 1, 1, 1}, 1},            // true positive
+      {{1, 1, 1, 1, 1}, 0},            // false positive: a twin the mean cannot tell apart
+      {{0, 0, 0, 0, 0}, 0},            // true negative
       {{0.9, 0.9, 0.1, 0.9, 0.1}, 1},  // false negative: mean 0.58, moved while hidden
       {{0.9, 0.9, 0.9, 0.9, 0.1}, 1},  // true positive
   };

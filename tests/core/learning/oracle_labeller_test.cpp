@@ -23,9 +23,9 @@ constexpr double kStep = 0.1;  // seconds per frame
 
 anchoring::Percept objectAt(const std::string& truth, double x, double time_s) {
   const bool ball = truth == "ball";
-  anchoring::Percept percept = test::makePercept(truth, ball ? "ball" : "cup", ball ? 120.0 : 0.0,
-                                                 Eigen::Vector3d(x, 0.0, 0.05),
-                                                 Eigen::Vector3d(0.08, 0.08, 0.1), time_s);
+  anchoring::Percept percept =
+      test::makePercept(truth, ball ? "ball" : "cup", ball ? 120.0 : 0.0,
+                        Eigen::Vector3d(x, 0.0, 0.05), Eigen::Vector3d(0.08, 0.08, 0.1), time_s);
   percept.truth_id = truth;
   return percept;
 }
@@ -105,15 +105,15 @@ TEST_F(OracleLabellerTest, EveryHardDecisionGetsItsKindAndRoutineOnesFollowTheSt
   EXPECT_EQ(kind(0, "ball"), "(not labelled)");  // no anchors yet: nothing to decide against
   EXPECT_EQ(kind(1, "cup-a"), "twins");
   EXPECT_EQ(kind(1, "cup-b"), "twins");
-  EXPECT_EQ(kind(1, "ball"), "(not labelled)");  // routine, off the stride
-  EXPECT_EQ(kind(3, "ball"), "reappearance");     // unseen in frame 2, back where it was
+  EXPECT_EQ(kind(1, "ball"), "(not labelled)");      // routine, off the stride
+  EXPECT_EQ(kind(3, "ball"), "reappearance");        // unseen in frame 2, back where it was
   EXPECT_EQ(kind(5, "ball"), "moved-while-hidden");  // unseen in frame 4, 10 cm on
-  EXPECT_EQ(kind(6, "cup-a"), "merge-split");     // its segment covers cup-b
-  EXPECT_EQ(kind(7, "cup-a"), "merge-split");     // the frame after
-  EXPECT_EQ(kind(7, "cup-b"), "merge-split");     // out of the merge (not a plain reappearance)
+  EXPECT_EQ(kind(6, "cup-a"), "merge-split");        // its segment covers cup-b
+  EXPECT_EQ(kind(7, "cup-a"), "merge-split");        // the frame after
+  EXPECT_EQ(kind(7, "cup-b"), "merge-split");        // out of the merge (not a plain reappearance)
   EXPECT_EQ(kind(8, "ball"), "partial-occlusion");
   EXPECT_EQ(kind(9, "ball"), "light-change");
-  EXPECT_EQ(kind(9, "cup-a"), "twins");  // twins come before light changes
+  EXPECT_EQ(kind(9, "cup-a"), "twins");    // twins come before light changes
   EXPECT_EQ(kind(10, "ball"), "routine");  // on the stride
   EXPECT_EQ(kind(11, "ball"), "(not labelled)");
   EXPECT_EQ(counts.decisions_by_kind.at("merge-split"), 3u);
