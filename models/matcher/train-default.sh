@@ -8,7 +8,8 @@
 #
 #   training: the shipped simple-occlusion (variant 0) and shell game 1 (variant 1 of the shell
 #             game with 3 swaps)
-#   held out:  variant 100 of simple-occlusion (a seed never looked at while choosing knobs)
+#   held out:  variant 100 of simple-occlusion and shell game 105 (variant 105 of the shell game
+#             with 3 swaps): seeds never looked at while choosing knobs
 #
 # The reasoner runs with 100 particles (the runs use 300) to keep labelling short. Run from a
 # build made by packaging/setup.sh; rebuild afterwards so the binary compiles the new model in.
@@ -32,7 +33,8 @@ label --scenario simple-occlusion --out "$occlusion" >"$occlusion.log" &
 a=$!
 label --scenario none --shell-games 1 --out "$shell" >"$shell.log" &
 b=$!
-label --scenario simple-occlusion --first-variant 100 --out "$held" >"$held.log" &
+label --scenario simple-occlusion --first-variant 100 --shell-games 1 --first-game 105 \
+  --out "$held" >"$held.log" &
 c=$!
 wait "$a"
 wait "$b"
