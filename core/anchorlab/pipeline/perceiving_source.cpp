@@ -3,6 +3,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/stopwatch.hpp>
+#include <anchorlab/perception/segmentation_quality.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 
 namespace anchorlab::pipeline {
@@ -41,6 +42,15 @@ bool PerceivingSource::next(PerceptFrame& frame) {
     }
     frame.truth_regions = truthRegions(rgbd.truth.instance, rgbd.points, rgbd.camera_to_target,
                                        rgbd.truth.object_ids);
+    frame.truth_merged.clear();
+    if (!rgbd.truth.empty() && !rgbd.truth.instance.empty()) {
+      for (std::size_t i = 0; i < result.percepts.size() && i < result.segments.size(); ++i) {
+        for (const int object : perception::coveredObjects(rgbd.truth, result.segments[i])) {
+          frame.truth_merged[result.percepts[i].id].push_back(
+              rgbd.truth.object_ids[static_cast<std::size_t>(object)]);
+        }
+      }
+    }
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
     frame.view.reset();

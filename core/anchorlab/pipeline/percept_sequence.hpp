@@ -26,6 +26,10 @@ struct PerceptFrame {
   /// Where the input knows it (the simulator): the image box and centre of every object with a
   /// visible pixel, object id → region. Empty without ground truth.
   std::map<std::string, TruthRegion> truth_regions;
+  /// Where the input knows it (the simulator, perceived by segmentation): percept id → the
+  /// other ground-truth objects its segment also covers (≥ 10 % of its pixels each; see
+  /// perception::coveredObjects), for percepts of merged segments only. Oracle masks never merge.
+  std::map<std::string, std::vector<std::string>> truth_merged;
   /// The images, cloud and outlines of the frame, when the source was asked for them
   /// (PerceptSource::setFrameViews); null otherwise.
   std::shared_ptr<const FrameView> view;
