@@ -77,6 +77,8 @@ add_library(anchorlab_core STATIC
   anchorlab/anchoring/observation_features.cpp
   anchorlab/anchoring/anchor.cpp
   anchorlab/anchoring/permanent_world_model.cpp
+  anchorlab/anchoring/motion_model.cpp
+  anchorlab/anchoring/anchor_expectations.cpp
   anchorlab/anchoring/matcher.cpp
   anchorlab/anchoring/rule_matcher.cpp
   anchorlab/anchoring/learned_matcher.cpp

@@ -7,6 +7,30 @@ anchoring:
   history_length: 30
   # Candidate anchors shown for a percept (annotation, `bestCandidates`).
   candidate_count: 3
+  # Where an anchor is expected now from its own motion (anchoring/motion_model.hpp): a
+  # velocity fitted to its newest observations, carried on after it vanishes and fading, so a
+  # percept is compared with where the anchor was going, not only where it was last seen. A
+  # tracked anchor is also compared with the reasoner's belief; the nearer of the two counts.
+  motion:
+    # false: compare with the last-seen position (and the belief), as in the paper.
+    enabled: true
+    # Seconds of the newest observations the velocity is fitted over, and at least how many
+    # observations spanning at least min_span seconds it needs.
+    velocity_window: 0.3
+    min_observations: 4
+    min_span: 0.1
+    # m/s: slower counts as standing still (centroid noise), faster is clipped.
+    min_speed: 0.03
+    max_speed: 1.0
+    # Seconds: after the last observation the motion fades with this time constant, so an
+    # anchor unseen for a long time is expected at most velocity × fade from where it vanished.
+    fade: 0.5
+    # A vanished anchor counts as merged into an observed anchor's segment (two touching
+    # objects segmented as one) when that segment grew by this factor (sum of its box extents)
+    # and holds where the vanished one is expected, within merge_margin metres. While merged it
+    # is expected inside that segment.
+    merge_growth: 1.25
+    merge_margin: 0.02
 
 matching:
   # The matcher in use: "default" (the trained model shipped as models/matcher/default.yml;

@@ -5,6 +5,7 @@ add_executable(anchorlab_core_tests
   anchoring/permanent_world_model_test.cpp
   anchoring/global_assignment_test.cpp
   anchoring/anchoring_system_test.cpp
+  anchoring/motion_model_test.cpp
   anchoring/learned_matchers_test.cpp
   anchoring/matcher_io_test.cpp
   config/config_test.cpp

@@ -198,5 +198,14 @@ TEST(AnchorTableModel, ResetsWhenTheAnchorsAreDifferent) {
   EXPECT_EQ(model.rowCount(), 0);
 }
 
+TEST(AnchorTableModel, AMergedAnchorSaysWhoseSegmentItIsIn) {
+  AnchorTableModel model;
+  pipeline::Snapshot s = threeAnchors();
+  s.anchors[2].merged_with = "cup-1";
+  model.setSnapshot(s);
+  EXPECT_EQ(cell(model, 2, Column::kRelation), "merged with cup-1");
+  EXPECT_EQ(cell(model, 0, Column::kRelation), "");
+}
+
 }  // namespace
 }  // namespace anchorlab::ui

@@ -80,6 +80,13 @@ struct Anchor {
   std::deque<Percept> history;
   /// Set while the anchor is tracked.
   std::optional<TrackBelief> belief;
+  /// Velocity fitted to the newest observations (MotionModel), m/s in the percepts' frame;
+  /// zero when standing still or unknown. Kept, not updated, while the anchor is unseen.
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
+  /// Set while the anchor is unseen because its segment merged with another anchor's (two
+  /// touching objects segmented as one): that anchor's id. Cleared when it is observed again or
+  /// leaves the merged segment.
+  std::optional<std::string> merged_with;
 
   /// Where the anchor is believed to be: the belief's mean while tracked, else the newest
   /// percept's position (metres).

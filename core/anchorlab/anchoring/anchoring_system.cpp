@@ -1,24 +1,13 @@
 #include <algorithm>
-#include <deque>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
+#include <anchorlab/anchoring/anchor_expectations.hpp>
 #include <anchorlab/anchoring/anchoring_system.hpp>
 
 namespace anchorlab::anchoring {
 namespace {
-
-// Σ w exp(-‖p - y‖) over a belief's particles: a percept near any mode of a multi-modal belief
-// scores as that mode's weight says, where the mean may lie between the modes, near nothing.
-double particleSimilarity(const TrackBelief& belief, const Eigen::Vector3d& y_m) {
-  double similarity = 0.0;
-  double total = 0.0;
-  for (const WeightedPosition& particle : belief.particles) {
-    similarity += particle.weight * positionSimilarity(particle.position_m, y_m);
-    total += particle.weight;
-  }
-  return total > 0.0 ? similarity / total : positionSimilarity(belief.mean_m, y_m);
-}
 
 // Seconds since the anchor was last brought up to date: its last observation, or for a tracked
 // anchor with `from_belief` the time of its belief (the inference system just updated it).
@@ -29,58 +18,35 @@ double secondsSinceUpdate(const Anchor& anchor, double time_s, bool from_belief)
   return std::max(0.0, time_s - since);
 }
 
-// The similarities of one pair as the matcher sees them: a tracked anchor is compared where
-// the inference system believes it is. pairRows does the same for a whole frame, faster.
-SimilarityVector similaritiesToAnchor(const Anchor& anchor, const ObservationFeatures& stored,
-                                      const ObservationFeatures& percept, double time_s,
-                                      bool position_from_particles, bool time_from_belief) {
-  ObservationFeatures anchor_features = stored;
-  anchor_features.position_m = anchor.position();
-  SimilarityVector vector =
-      similarities(anchor_features, percept, secondsSinceUpdate(anchor, time_s, time_from_belief));
-  if (position_from_particles && anchor.state == AnchorState::kTracked && anchor.belief &&
-      !anchor.belief->particles.empty()) {
-    vector[static_cast<std::size_t>(Feature::kPosition)] =
-        particleSimilarity(*anchor.belief, percept.position_m);
-  }
+// The similarities of percept `percept` to anchor `a` as the matcher sees them: the anchor is
+// compared where it is expected now (its motion; for a tracked one also the belief).
+SimilarityVector pairSimilarities(const AnchorExpectations& expectations, std::size_t a,
+                                  const ObservationFeatures& stored,
+                                  const ObservationFeatures& percept, double time_similarity) {
+  SimilarityVector vector = similaritiesGivenTime(stored, percept, time_similarity);
+  vector[static_cast<std::size_t>(Feature::kPosition)] =
+      expectations.positionSimilarity(a, percept.position_m);
   return vector;
 }
 
 // Similarity rows of every (percept, anchor) pair, percept-major: row p * anchors + a.
 void pairRows(const std::vector<ObservationFeatures>& percepts, const PermanentWorldModel& world,
-              double time_s, FeatureSet set, bool position_from_particles, bool time_from_belief,
-              std::vector<SimilarityVector>& vectors, cv::Mat& rows) {
+              const AnchorExpectations& expectations, double time_s, FeatureSet set,
+              bool time_from_belief, std::vector<SimilarityVector>& vectors, cv::Mat& rows) {
   const std::size_t anchor_count = world.anchors().size();
   const int columns = featureCount(set);
   vectors.resize(percepts.size() * anchor_count);
   rows.create(static_cast<int>(vectors.size()), columns, CV_32F);
-  // A tracked anchor is compared where the inference system believes it is; only those need a
-  // copy of their features with the position replaced.
-  std::vector<const ObservationFeatures*> anchor_features(anchor_count);
-  std::deque<ObservationFeatures> tracked_copies;
   std::vector<double> time_similarity(anchor_count);
-  std::vector<const TrackBelief*> particle_beliefs(anchor_count, nullptr);
   for (std::size_t a = 0; a < anchor_count; ++a) {
-    anchor_features[a] = &world.features(a);
-    const Anchor& anchor = world.anchors()[a];
-    time_similarity[a] = timeSimilarity(secondsSinceUpdate(anchor, time_s, time_from_belief));
-    if (anchor.state == AnchorState::kTracked && anchor.belief) {
-      tracked_copies.push_back(world.features(a));
-      tracked_copies.back().position_m = anchor.position();
-      anchor_features[a] = &tracked_copies.back();
-      if (position_from_particles && !anchor.belief->particles.empty()) {
-        particle_beliefs[a] = &*anchor.belief;
-      }
-    }
+    time_similarity[a] =
+        timeSimilarity(secondsSinceUpdate(world.anchors()[a], time_s, time_from_belief));
   }
   for (std::size_t p = 0; p < percepts.size(); ++p) {
     for (std::size_t a = 0; a < anchor_count; ++a) {
       const std::size_t index = p * anchor_count + a;
-      vectors[index] = similaritiesGivenTime(*anchor_features[a], percepts[p], time_similarity[a]);
-      if (particle_beliefs[a] != nullptr) {
-        vectors[index][static_cast<std::size_t>(Feature::kPosition)] =
-            particleSimilarity(*particle_beliefs[a], percepts[p].position_m);
-      }
+      vectors[index] =
+          pairSimilarities(expectations, a, world.features(a), percepts[p], time_similarity[a]);
       float* row = rows.ptr<float>(static_cast<int>(index));
       for (int c = 0; c < columns; ++c) {
         row[c] = static_cast<float>(vectors[index][static_cast<std::size_t>(c)]);
@@ -104,7 +70,7 @@ const char* anchoringActionName(AnchoringAction action) {
 }
 
 AnchoringSystem::AnchoringSystem(Params params, std::shared_ptr<const Matcher> matcher)
-    : params_(params), matcher_(std::move(matcher)), world_(params.world) {
+    : params_(params), matcher_(std::move(matcher)), world_(params.world), motion_(params.motion) {
   if (!matcher_) {
     throw std::invalid_argument("anchoring system needs a matcher");
   }
@@ -140,7 +106,8 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
   const std::vector<ObservationFeatures> features = validatedFeatures(percepts, time_s);
   const std::size_t anchor_count = world_.anchors().size();
   std::vector<SimilarityVector>& vectors = pair_vectors_;
-  pairRows(features, world_, time_s, matcher_->featureSet(), params_.position_from_particles,
+  const AnchorExpectations expectations(world_, motion_, time_s, params_.position_from_particles);
+  pairRows(features, world_, expectations, time_s, matcher_->featureSet(),
            params_.tracked_time_from_belief, vectors, pair_rows_);
   pair_scores_.clear();
   if (pair_rows_.rows > 0) {
@@ -172,7 +139,7 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
       rejected[p] = candidateOf(*best[p]);
     }
   }
-  return apply(percepts, time_s, chosen, rejected);
+  return apply(percepts, time_s, chosen, rejected, expectations);
 }
 
 FrameDecision AnchoringSystem::commit(
@@ -186,6 +153,7 @@ FrameDecision AnchoringSystem::commit(
   std::vector<SimilarityVector> vectors;
   std::vector<std::size_t> chosen_percepts;
   std::set<std::string> taken;
+  const AnchorExpectations expectations(world_, motion_, time_s, params_.position_from_particles);
   for (std::size_t p = 0; p < percepts.size(); ++p) {
     if (!anchor_of_percept[p]) {
       continue;
@@ -199,9 +167,9 @@ FrameDecision AnchoringSystem::commit(
       throw std::invalid_argument("anchor '" + id + "' given to two percepts");
     }
     const std::size_t index = static_cast<std::size_t>(anchor - world_.anchors().data());
-    vectors.push_back(similaritiesToAnchor(*anchor, world_.features(index), features[p], time_s,
-                                           params_.position_from_particles,
-                                           params_.tracked_time_from_belief));
+    vectors.push_back(pairSimilarities(
+        expectations, index, world_.features(index), features[p],
+        timeSimilarity(secondsSinceUpdate(*anchor, time_s, params_.tracked_time_from_belief))));
     chosen[p] = Candidate{id, vectors.back(), 0.0};
     chosen_percepts.push_back(p);
   }
@@ -212,12 +180,15 @@ FrameDecision AnchoringSystem::commit(
       chosen[chosen_percepts[i]]->score = scores[i];
     }
   }
-  return apply(percepts, time_s, chosen, std::vector<std::optional<Candidate>>(percepts.size()));
+  return apply(percepts, time_s, chosen, std::vector<std::optional<Candidate>>(percepts.size()),
+               expectations);
 }
 
 FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, double time_s,
                                      const std::vector<std::optional<Candidate>>& chosen,
-                                     const std::vector<std::optional<Candidate>>& rejected) {
+                                     const std::vector<std::optional<Candidate>>& rejected,
+                                     const AnchorExpectations& expectations) {
+  const std::size_t anchors_before = world_.anchors().size();
   FrameDecision decision;
   decision.frame = frame_count_;
   decision.time_s = time_s;
@@ -239,10 +210,53 @@ FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, doubl
     decision.anchor_of_percept[p] = event.anchor_id;
     decision.events.push_back(std::move(event));
   }
+  updateMotion(expectations, time_s, anchors_before);
   world_.settleStates(time_s);
   ++frame_count_;
   last_time_s_ = time_s;
   return decision;
+}
+
+void AnchoringSystem::updateMotion(const AnchorExpectations& expectations, double time_s,
+                                   std::size_t anchors_before) {
+  const std::vector<Anchor>& anchors = world_.anchors();
+  for (std::size_t a = 0; a < anchors.size(); ++a) {
+    const Anchor& anchor = anchors[a];
+    if (anchor.last_observed_s == time_s) {
+      world_.setMotion(anchor.id, motion_.velocity(anchor.history), std::nullopt);
+    } else if (a < anchors_before) {
+      // Unseen: the velocity stays as last measured. A merge starts only as the anchor
+      // vanishes (seen in the frame before), and lasts while it stays in the partner's segment.
+      const bool vanished = anchor.last_observed_s == last_time_s_;
+      std::optional<std::string> partner;
+      if (vanished || anchor.merged_with) {
+        partner = mergePartner(anchor, expectations.fromMotion(a), time_s);
+      }
+      world_.setMotion(anchor.id, anchor.velocity_m_s, std::move(partner));
+    }
+  }
+}
+
+std::optional<std::string> AnchoringSystem::mergePartner(const Anchor& anchor,
+                                                         const Eigen::Vector3d& expected_m,
+                                                         double time_s) const {
+  const Anchor* partner = nullptr;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const Anchor& other : world_.anchors()) {
+    if (&other == &anchor || other.last_observed_s != time_s || other.history.size() < 2) {
+      continue;
+    }
+    const bool staying = anchor.merged_with && *anchor.merged_with == other.id;
+    const bool holds = staying ? motion_.insideBox(expected_m, other.latest)
+                               : motion_.mergedInto(expected_m, other.latest,
+                                                    other.history[other.history.size() - 2]);
+    const double distance_m = (other.latest.position_m - expected_m).norm();
+    if (holds && distance_m < nearest_m) {
+      partner = &other;
+      nearest_m = distance_m;
+    }
+  }
+  return partner ? std::optional<std::string>(partner->id) : std::nullopt;
 }
 
 void AnchoringSystem::track(const std::string& anchor_id, const TrackBelief& belief) {
@@ -253,6 +267,7 @@ std::vector<Candidate> AnchoringSystem::bestCandidates(const Percept& percept, d
                                                        std::size_t count,
                                                        std::optional<double> window_k_s) const {
   const ObservationFeatures features = ObservationFeatures::fromPercept(percept);
+  const AnchorExpectations expectations(world_, motion_, time_s, params_.position_from_particles);
   std::vector<Candidate> candidates;
   std::vector<SimilarityVector> vectors;
   for (std::size_t a = 0; a < world_.anchors().size(); ++a) {
@@ -260,11 +275,11 @@ std::vector<Candidate> AnchoringSystem::bestCandidates(const Percept& percept, d
     if (window_k_s && !anchor.lastSeenWithin(time_s, *window_k_s)) {
       continue;
     }
-    candidates.push_back(
-        {anchor.id,
-         similaritiesToAnchor(anchor, world_.features(a), features, time_s,
-                              params_.position_from_particles, params_.tracked_time_from_belief),
-         0.0});
+    candidates.push_back({anchor.id,
+                          pairSimilarities(expectations, a, world_.features(a), features,
+                                           timeSimilarity(secondsSinceUpdate(
+                                               anchor, time_s, params_.tracked_time_from_belief))),
+                          0.0});
     vectors.push_back(candidates.back().similarities);
   }
   if (candidates.empty()) {

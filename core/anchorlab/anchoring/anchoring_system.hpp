@@ -9,9 +9,12 @@
 #include <anchorlab/anchoring/anchoring_event.hpp>
 #include <anchorlab/anchoring/global_assignment.hpp>
 #include <anchorlab/anchoring/matcher.hpp>
+#include <anchorlab/anchoring/motion_model.hpp>
 #include <anchorlab/anchoring/permanent_world_model.hpp>
 
 namespace anchorlab::anchoring {
+
+class AnchorExpectations;
 
 /// Acquire / re-acquire on the permanent world model, with one matcher and a global decision
 /// per frame.
@@ -27,6 +30,9 @@ class AnchoringSystem {
     /// A tracked anchor's time similarity: from the time of its belief (true: the inference
     /// system keeps it up to date) or from its last observation (false).
     bool tracked_time_from_belief = false;
+    /// Where an anchor is expected now from its own motion, and when an unseen one counts as
+    /// merged into another's segment.
+    MotionModel::Params motion;
   };
 
   /// `matcher` must not be null.
@@ -66,12 +72,22 @@ class AnchoringSystem {
   Params params_;
   std::shared_ptr<const Matcher> matcher_;
   PermanentWorldModel world_;
+  MotionModel motion_;
   std::vector<ObservationFeatures> validatedFeatures(const std::vector<Percept>& percepts,
                                                      double time_s) const;
   /// Acquires or re-acquires every percept as `chosen` says, records the events, settles.
   FrameDecision apply(const std::vector<Percept>& percepts, double time_s,
                       const std::vector<std::optional<Candidate>>& chosen,
-                      const std::vector<std::optional<Candidate>>& rejected);
+                      const std::vector<std::optional<Candidate>>& rejected,
+                      const AnchorExpectations& expectations);
+  /// After a frame's decisions: the velocity of every observed anchor, and which unseen ones
+  /// are merged into an observed one's segment. `anchors_before`: anchors before the frame.
+  void updateMotion(const AnchorExpectations& expectations, double time_s,
+                    std::size_t anchors_before);
+  /// The observed anchor whose segment holds `expected_m`, where the unseen `anchor` is
+  /// expected: for a new merge the segment must also have grown (MotionModel::mergedInto).
+  std::optional<std::string> mergePartner(const Anchor& anchor, const Eigen::Vector3d& expected_m,
+                                          double time_s) const;
 
   std::size_t frame_count_ = 0;
   double last_time_s_ = -1e300;

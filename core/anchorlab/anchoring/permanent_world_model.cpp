@@ -24,7 +24,8 @@ const Anchor& PermanentWorldModel::acquire(const Percept& percept, double time_s
   anchor.state = AnchorState::kObserved;
   anchor.observation_count = 1;
   anchor.latest = percept;
-  anchor.history.push_back(percept);
+  anchor.latest.time_s = time_s;  // the frame's time, which the motion model fits over
+  anchor.history.push_back(anchor.latest);
   index_by_id_[anchor.id] = anchors_.size();
   anchors_.push_back(std::move(anchor));
   features_.push_back(std::move(features));
@@ -39,9 +40,11 @@ const Anchor& PermanentWorldModel::reacquire(const std::string& id, const Percep
   anchor.last_observed_s = time_s;
   anchor.state = AnchorState::kObserved;
   anchor.belief.reset();
+  anchor.merged_with.reset();
   ++anchor.observation_count;
   anchor.latest = percept;
-  anchor.history.push_back(percept);
+  anchor.latest.time_s = time_s;
+  anchor.history.push_back(anchor.latest);
   while (anchor.history.size() > params_.history_length) {
     anchor.history.pop_front();
   }
@@ -56,6 +59,13 @@ void PermanentWorldModel::track(const std::string& id, const TrackBelief& belief
   }
   anchor.belief = belief;
   anchor.state = AnchorState::kTracked;
+}
+
+void PermanentWorldModel::setMotion(const std::string& id, const Eigen::Vector3d& velocity_m_s,
+                                    std::optional<std::string> merged_with) {
+  Anchor& anchor = anchors_[indexOf(id)];
+  anchor.velocity_m_s = velocity_m_s;
+  anchor.merged_with = std::move(merged_with);
 }
 
 void PermanentWorldModel::settleStates(double time_s) {

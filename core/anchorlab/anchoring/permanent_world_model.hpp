@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ class PermanentWorldModel {
   const Anchor& reacquire(const std::string& id, const Percept& percept, double time_s);
   /// Gives a not-observed anchor the inference system's belief and marks it tracked.
   void track(const std::string& id, const TrackBelief& belief);
+  /// Sets what the anchoring system inferred of anchor `id`'s motion (Anchor::velocity_m_s,
+  /// Anchor::merged_with). Throws std::out_of_range for an unknown id.
+  void setMotion(const std::string& id, const Eigen::Vector3d& velocity_m_s,
+                 std::optional<std::string> merged_with);
   /// Marks every anchor not observed at `time_s` and without a belief from `time_s` as lost.
   void settleStates(double time_s);
 

@@ -11,9 +11,35 @@ void readAnchoring(const Config& config, anchoring::AnchoringSystem::Params& par
   SectionReader reader(config, "anchoring");
   reader.read("history_length", params.world.history_length);
   reader.read("candidate_count", params.candidate_count);
+  reader.section("motion");
   reader.finish();
   if (params.world.history_length < 1) {
     throw InputError(config.source() + ": anchoring.history_length: must be at least 1");
+  }
+  anchoring::MotionModel::Params& motion = params.motion;
+  SectionReader motion_reader(config, "anchoring.motion");
+  motion_reader.read("enabled", motion.enabled);
+  motion_reader.read("velocity_window", motion.velocity_window_s);
+  motion_reader.read("min_observations", motion.min_observations);
+  motion_reader.read("min_span", motion.min_span_s);
+  motion_reader.read("min_speed", motion.min_speed_m_s);
+  motion_reader.read("max_speed", motion.max_speed_m_s);
+  motion_reader.read("fade", motion.fade_s);
+  motion_reader.read("merge_growth", motion.merge_growth);
+  motion_reader.read("merge_margin", motion.merge_margin_m);
+  motion_reader.finish();
+  auto positive = [&config](double value, const char* key) {
+    if (!(value > 0.0)) {
+      throw InputError(config.source() + ": anchoring.motion." + key + ": must be > 0");
+    }
+  };
+  positive(motion.velocity_window_s, "velocity_window");
+  positive(motion.max_speed_m_s, "max_speed");
+  positive(motion.fade_s, "fade");
+  positive(motion.merge_growth, "merge_growth");
+  if (motion.min_span_s < 0.0 || motion.min_speed_m_s < 0.0 || motion.merge_margin_m < 0.0) {
+    throw InputError(config.source() +
+                     ": anchoring.motion: min_span, min_speed and merge_margin must be ≥ 0");
   }
 }
 

@@ -23,6 +23,9 @@ json anchorSummaryJson(const AnchorSummary& anchor) {
                  {"last_observed", anchor.last_observed_s},
                  {"observations", anchor.observation_count},
                  {"belief", nullptr}};
+  if (anchor.merged_with) {
+    result["merged_with"] = *anchor.merged_with;
+  }
   if (anchor.state == anchoring::AnchorState::kTracked && anchor.belief) {
     const Eigen::Matrix3d& c = anchor.belief->covariance_m2;
     json relations = json::array();

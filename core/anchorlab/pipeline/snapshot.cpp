@@ -27,6 +27,7 @@ Snapshot makeSnapshot(const anchoring::AnchoringSystem& system,
     summary.last_observed_s = anchor.last_observed_s;
     summary.observation_count = anchor.observation_count;
     summary.belief = anchor.belief;
+    summary.merged_with = anchor.merged_with;
     snapshot.anchors.push_back(std::move(summary));
   }
   snapshot.events = decision.events;

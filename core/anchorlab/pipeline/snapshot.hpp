@@ -31,6 +31,8 @@ struct AnchorSummary {
   double last_observed_s = 0.0;
   std::size_t observation_count = 0;
   std::optional<anchoring::TrackBelief> belief;
+  /// Set while the anchor is unseen inside another anchor's merged segment: that anchor's id.
+  std::optional<std::string> merged_with;
 };
 
 /// One percept of the frame and what it became.

@@ -77,6 +77,9 @@ AnchorSummary anchorFrom(const json& value) {
   if (!value.at("belief").is_null()) {
     anchor.belief = beliefFrom(value.at("belief"));
   }
+  if (value.contains("merged_with")) {
+    anchor.merged_with = value.at("merged_with").get<std::string>();
+  }
   return anchor;
 }
 

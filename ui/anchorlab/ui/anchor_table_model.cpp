@@ -158,10 +158,15 @@ QVariant AnchorTableModel::displayValue(const pipeline::AnchorSummary& anchor, i
 }
 
 QString AnchorTableModel::relationText(const pipeline::AnchorSummary& anchor) {
-  if (anchor.state != anchoring::AnchorState::kTracked || !anchor.belief) {
-    return {};
+  QStringList texts;
+  // A merge is the anchoring system's own finding (two objects in one segment), shown first.
+  if (anchor.merged_with) {
+    texts << QStringLiteral("merged with %1").arg(QString::fromStdString(*anchor.merged_with));
   }
-  return shownRelationTexts(*anchor.belief).join(QStringLiteral("; "));
+  if (anchor.state == anchoring::AnchorState::kTracked && anchor.belief) {
+    texts << shownRelationTexts(*anchor.belief);
+  }
+  return texts.join(QStringLiteral("; "));
 }
 
 QVariant AnchorTableModel::sortValue(const pipeline::AnchorSummary& anchor, int column) const {

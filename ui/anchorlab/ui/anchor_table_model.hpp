@@ -24,7 +24,9 @@ class AnchorTableModel : public QAbstractTableModel {
     kPosition,  ///< "(x, y, z)" in metres; sorts by distance from the origin
     kObservations,
     kParticles,  ///< particles behind a tracked anchor's belief, empty otherwise
-    kRelation,   ///< a tracked anchor's believed relations, "block-1 under cup-2 0.91; …"
+    /// "merged with cup-1", and a tracked anchor's believed relations,
+    /// "block-1 under cup-2 0.91; …"
+    kRelation,
     kColumnCount
   };
 
@@ -37,8 +39,9 @@ class AnchorTableModel : public QAbstractTableModel {
   /// Removes every row.
   void clear();
 
-  /// The relations of a tracked `anchor` as the relation column shows them (shownRelationTexts
-  /// joined by "; "), e.g. "block-1 under cup-2 0.91"; empty when there are none.
+  /// The relations of `anchor` as the relation column shows them, joined by "; ": "merged with
+  /// cup-1" while its segment is merged with another's, then a tracked anchor's believed
+  /// relations (shownRelationTexts), e.g. "block-1 under cup-2 0.91"; empty when there are none.
   static QString relationText(const pipeline::AnchorSummary& anchor);
 
   /// The anchor shown in `row`; `row` must be in [0, rowCount()).
