@@ -123,8 +123,33 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
                      vectors[pair.percept * anchor_count + pair.anchor], pair.score};
   };
   std::vector<std::optional<Candidate>> chosen(percepts.size());
+  std::vector<bool> anchor_taken(anchor_count, false);
   for (const ScoredPair& pair : assignGlobally(pairs)) {
     chosen[pair.percept] = candidateOf(pair);
+    anchor_taken[pair.anchor] = true;
+  }
+  // Segments that hold where other anchors of their class are expected: touching objects
+  // segmented as one. One left to acquire that holds two or more such anchors is those
+  // anchors, not a new object: the best-scoring one re-acquires it, the others merge with it.
+  std::vector<bool> merged_segment(percepts.size(), false);
+  for (std::size_t p = 0; p < percepts.size(); ++p) {
+    std::vector<std::size_t> inside;
+    for (std::size_t a = 0; a < anchor_count; ++a) {
+      const SimilarityVector& v = vectors[p * anchor_count + a];
+      if (!anchor_taken[a] && v[static_cast<std::size_t>(Feature::kClass)] > 0.0 &&
+          motion_.insideBox(expectations.fromMotion(a), percepts[p])) {
+        inside.push_back(a);
+      }
+    }
+    if (!chosen[p] && inside.size() >= 2) {
+      const auto best = std::max_element(inside.begin(), inside.end(), [&](auto x, auto y) {
+        return pair_scores_[p * anchor_count + x] < pair_scores_[p * anchor_count + y];
+      });
+      chosen[p] = candidateOf(pairs[p * anchor_count + *best]);
+      anchor_taken[*best] = true;
+      inside.erase(best);
+    }
+    merged_segment[p] = chosen[p].has_value() && !inside.empty() && motion_.params().enabled;
   }
   // The best-scoring anchor of each percept left to acquire shows what was rejected.
   std::vector<const ScoredPair*> best(percepts.size(), nullptr);
@@ -139,7 +164,7 @@ FrameDecision AnchoringSystem::process(const std::vector<Percept>& percepts, dou
       rejected[p] = candidateOf(*best[p]);
     }
   }
-  return apply(percepts, time_s, chosen, rejected, expectations);
+  return apply(percepts, time_s, chosen, rejected, expectations, merged_segment);
 }
 
 FrameDecision AnchoringSystem::commit(
@@ -181,14 +206,16 @@ FrameDecision AnchoringSystem::commit(
     }
   }
   return apply(percepts, time_s, chosen, std::vector<std::optional<Candidate>>(percepts.size()),
-               expectations);
+               expectations, std::vector<bool>(percepts.size(), false));
 }
 
 FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, double time_s,
                                      const std::vector<std::optional<Candidate>>& chosen,
                                      const std::vector<std::optional<Candidate>>& rejected,
-                                     const AnchorExpectations& expectations) {
+                                     const AnchorExpectations& expectations,
+                                     const std::vector<bool>& merged_segment) {
   const std::size_t anchors_before = world_.anchors().size();
+  std::set<std::string> in_merged_segments;
   FrameDecision decision;
   decision.frame = frame_count_;
   decision.time_s = time_s;
@@ -201,7 +228,11 @@ FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, doubl
     if (chosen[p]) {
       event.action = AnchoringAction::kReacquire;
       event.pair = chosen[p];
-      event.anchor_id = world_.reacquire(chosen[p]->anchor_id, percepts[p], time_s).id;
+      event.anchor_id =
+          world_.reacquire(chosen[p]->anchor_id, percepts[p], time_s, merged_segment[p]).id;
+      if (merged_segment[p]) {
+        in_merged_segments.insert(event.anchor_id);
+      }
     } else {
       event.action = AnchoringAction::kAcquire;
       event.pair = rejected[p];
@@ -210,7 +241,7 @@ FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, doubl
     decision.anchor_of_percept[p] = event.anchor_id;
     decision.events.push_back(std::move(event));
   }
-  updateMotion(expectations, time_s, anchors_before);
+  updateMotion(expectations, time_s, anchors_before, in_merged_segments);
   world_.settleStates(time_s);
   ++frame_count_;
   last_time_s_ = time_s;
@@ -218,12 +249,17 @@ FrameDecision AnchoringSystem::apply(const std::vector<Percept>& percepts, doubl
 }
 
 void AnchoringSystem::updateMotion(const AnchorExpectations& expectations, double time_s,
-                                   std::size_t anchors_before) {
+                                   std::size_t anchors_before,
+                                   const std::set<std::string>& in_merged_segments) {
   const std::vector<Anchor>& anchors = world_.anchors();
   for (std::size_t a = 0; a < anchors.size(); ++a) {
     const Anchor& anchor = anchors[a];
     if (anchor.last_observed_s == time_s) {
-      world_.setMotion(anchor.id, motion_.velocity(anchor.history), std::nullopt);
+      // A merged segment's centre is between the objects: it says nothing of this one's speed.
+      const Eigen::Vector3d velocity = in_merged_segments.count(anchor.id) > 0
+                                           ? anchor.velocity_m_s
+                                           : motion_.velocity(anchor.history);
+      world_.setMotion(anchor.id, velocity, std::nullopt);
     } else if (a < anchors_before) {
       // Unseen: the velocity stays as last measured. A merge starts only as the anchor
       // vanishes (seen in the frame before), and lasts while it stays in the partner's segment.

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -79,11 +80,13 @@ class AnchoringSystem {
   FrameDecision apply(const std::vector<Percept>& percepts, double time_s,
                       const std::vector<std::optional<Candidate>>& chosen,
                       const std::vector<std::optional<Candidate>>& rejected,
-                      const AnchorExpectations& expectations);
-  /// After a frame's decisions: the velocity of every observed anchor, and which unseen ones
-  /// are merged into an observed one's segment. `anchors_before`: anchors before the frame.
+                      const AnchorExpectations& expectations,
+                      const std::vector<bool>& merged_segment);
+  /// After a frame's decisions: the velocity of every observed anchor (kept for those in
+  /// `in_merged_segments`), and which unseen ones are merged into an observed one's segment.
+  /// `anchors_before`: anchors before the frame.
   void updateMotion(const AnchorExpectations& expectations, double time_s,
-                    std::size_t anchors_before);
+                    std::size_t anchors_before, const std::set<std::string>& in_merged_segments);
   /// The observed anchor whose segment holds `expected_m`, where the unseen `anchor` is
   /// expected: for a new merge the segment must also have grown (MotionModel::mergedInto).
   std::optional<std::string> mergePartner(const Anchor& anchor, const Eigen::Vector3d& expected_m,

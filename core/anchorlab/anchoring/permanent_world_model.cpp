@@ -33,7 +33,7 @@ const Anchor& PermanentWorldModel::acquire(const Percept& percept, double time_s
 }
 
 const Anchor& PermanentWorldModel::reacquire(const std::string& id, const Percept& percept,
-                                             double time_s) {
+                                             double time_s, bool merged_segment) {
   const std::size_t index = indexOf(id);
   ObservationFeatures features = ObservationFeatures::fromPercept(percept);
   Anchor& anchor = anchors_[index];
@@ -48,7 +48,13 @@ const Anchor& PermanentWorldModel::reacquire(const std::string& id, const Percep
   while (anchor.history.size() > params_.history_length) {
     anchor.history.pop_front();
   }
-  features_[index] = std::move(features);
+  if (merged_segment) {
+    // A segment of two objects is twice the size and mixes their colours: comparing the next
+    // percept of this one object with it would reject the object itself.
+    features_[index].position_m = features.position_m;
+  } else {
+    features_[index] = std::move(features);
+  }
   return anchor;
 }
 

@@ -27,8 +27,11 @@ class PermanentWorldModel {
   /// Throws std::invalid_argument when the percept's attributes are invalid.
   const Anchor& acquire(const Percept& percept, double time_s);
   /// Extends anchor `id` with `percept` (the newest percept wins) and marks it observed.
-  /// Throws std::out_of_range for an unknown id.
-  const Anchor& reacquire(const std::string& id, const Percept& percept, double time_s);
+  /// With `merged_segment` (the percept is this anchor and others segmented as one), the
+  /// comparison features keep the anchor's own size, colour and class and take only the
+  /// segment's position. Throws std::out_of_range for an unknown id.
+  const Anchor& reacquire(const std::string& id, const Percept& percept, double time_s,
+                          bool merged_segment = false);
   /// Gives a not-observed anchor the inference system's belief and marks it tracked.
   void track(const std::string& id, const TrackBelief& belief);
   /// Sets what the anchoring system inferred of anchor `id`'s motion (Anchor::velocity_m_s,

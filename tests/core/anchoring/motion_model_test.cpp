@@ -177,5 +177,45 @@ TEST(AnchoringSystemMotion, TwoTouchingObjectsSegmentedAsOneKeepBothAnchors) {
   EXPECT_FALSE(system.world().anchors()[1].merged_with.has_value());
 }
 
+TEST(AnchoringSystemMotion, ASegmentOfTwinsTheMatcherRejectsIsNoNewObject) {
+  // A strict matcher: the twice-as-large merged segment scores below it for both cups.
+  RuleMatcher::Params strict;
+  strict.threshold = 0.97;
+  AnchoringSystem system(AnchoringSystem::Params{}, std::make_shared<RuleMatcher>(strict));
+  const Eigen::Vector3d cup(0.09, 0.09, 0.1);
+  double t = 0.0;
+  auto left_x = [](double s) { return -0.1 + 0.2 * s; };
+  auto right_x = [](double s) { return 0.1 - 0.2 * s; };
+  for (int i = 0; i < 8; ++i, t += kFrame) {
+    system.process({makePercept("l", "cup", 0, {left_x(t), 0.5, 0.05}, cup, t),
+                    makePercept("r", "cup", 0, {right_x(t), 0.5, 0.05}, cup, t)},
+                   t);
+  }
+  const FrameDecision merged =
+      system.process({makePercept("m", "cup", 0, {0.0, 0.5, 0.05}, {0.2, 0.09, 0.1}, t)}, t);
+  ASSERT_EQ(merged.events.size(), 1u);
+  EXPECT_EQ(merged.events[0].action, AnchoringAction::kReacquire);
+  ASSERT_LT(merged.events[0].pair->score, 0.0);  // the matcher alone would have acquired it
+  EXPECT_EQ(system.world().anchors().size(), 2u);
+  const Anchor* holder = system.world().find(merged.events[0].anchor_id);
+  ASSERT_NE(holder, nullptr);
+  // The holder keeps its own size to compare with; only the position is the segment's.
+  const std::size_t index = static_cast<std::size_t>(holder - system.world().anchors().data());
+  EXPECT_NEAR(system.world().features(index).size_m.x(), 0.09, 1e-12);
+  EXPECT_NEAR(system.world().features(index).position_m.x(), 0.0, 1e-12);
+  const Anchor& other = system.world().anchors()[1 - index];
+  ASSERT_TRUE(other.merged_with.has_value());
+  EXPECT_EQ(*other.merged_with, holder->id);
+  t += kFrame;
+  const FrameDecision apart =
+      system.process({makePercept("l", "cup", 0, {-0.05, 0.5, 0.05}, cup, t),
+                      makePercept("r", "cup", 0, {0.05, 0.5, 0.05}, cup, t)},
+                     t);
+  for (const AnchoringEvent& event : apart.events) {
+    EXPECT_EQ(event.action, AnchoringAction::kReacquire) << event.percept_id;
+  }
+  EXPECT_EQ(system.world().anchors().size(), 2u);
+}
+
 }  // namespace
 }  // namespace anchorlab::anchoring
