@@ -6,6 +6,9 @@ add_executable(anchorlab
   query_printer.cpp
   eval_perception_command.cpp
   eval_reasoning_command.cpp
+  eval_tracking_command.cpp
+  scenario_play.cpp
+  tracking_tables.cpp
   run_command.cpp
   config_command.cpp
   label_command.cpp

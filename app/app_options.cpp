@@ -32,6 +32,19 @@ std::optional<int> parseVerbArguments(QCommandLineParser& parser, const QStringL
   return std::nullopt;
 }
 
+int wholeNumber(const QCommandLineParser& parser, const char* name, int fallback, int minimum) {
+  if (!parser.isSet(name)) {
+    return fallback;
+  }
+  bool ok = false;
+  const int value = parser.value(name).toInt(&ok);
+  if (!ok || value < minimum) {
+    throw InputError(std::string("--") + name + ": expected a whole number ≥ " +
+                     std::to_string(minimum) + ", got '" + parser.value(name).toStdString() + "'");
+  }
+  return value;
+}
+
 std::optional<std::uint64_t> seedFrom(const QCommandLineParser& parser) {
   if (!parser.isSet("seed")) {
     return std::nullopt;

@@ -45,6 +45,10 @@ std::vector<sim::Scenario> scenariosFrom(const QStringList& values);
 /// `parser`.
 void addCommonOptions(QCommandLineParser& parser);
 
+/// Option `name` of `parser` as a whole number ≥ `minimum`, `fallback` when it is not given.
+/// Throws InputError "--NAME: expected a whole number ≥ MIN, got 'X'".
+int wholeNumber(const QCommandLineParser& parser, const char* name, int fallback, int minimum);
+
 /// --seed of `parser`, when given. Throws InputError for anything but a whole number ≥ 0.
 std::optional<std::uint64_t> seedFrom(const QCommandLineParser& parser);
 

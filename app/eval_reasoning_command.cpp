@@ -20,6 +20,7 @@
 #include "app_options.hpp"
 #include "perception_inputs.hpp"
 #include "reasoning_inputs.hpp"
+#include "scenario_play.hpp"
 
 namespace anchorlab::app {
 namespace {
@@ -31,38 +32,6 @@ struct Case {
   std::optional<std::uint64_t> seed;
   int swaps = 0;  // shell games only
 };
-
-// One input, with or without the reasoner; perceived by `perception`, or with the oracle's
-// true masks when it is null.
-pipeline::RunSummary play(const Case& input, const config::StageParams& params,
-                          const std::shared_ptr<const anchoring::Matcher>& matcher,
-                          const std::shared_ptr<const perception::PerceptionPipeline>& perception,
-                          std::shared_ptr<pipeline::Reasoner> reasoner) {
-  const std::unique_ptr<pipeline::PerceptSource> source =
-      scenarioSource(input.scenario, input.seed, params, perception);
-  anchoring::AnchoringSystem system(params.anchoring, matcher);
-  pipeline::ReplayRunner runner(*source, system);
-  runner.setReasoner(std::move(reasoner));
-  pipeline::RunReportBuilder report(*source);
-  while (!runner.finished()) {
-    const std::shared_ptr<const pipeline::Snapshot> snapshot = runner.step();
-    for (const std::string& warning : snapshot->warnings) {
-      std::fprintf(stderr, "anchorlab: warning: %s\n", warning.c_str());
-    }
-    report.addFrame(*snapshot);
-  }
-  return report.summary();
-}
-
-// The first revealed hidden spell (the shell game's one question), if any.
-const pipeline::HiddenSpell* firstReveal(const pipeline::RunSummary& summary) {
-  for (const pipeline::HiddenSpell& spell : summary.hidden_spells) {
-    if (spell.revealed_s) {
-      return &spell;
-    }
-  }
-  return nullptr;
-}
 
 // "under(block-1, cup-3) 1.00 (truth: cup-3)", or "nothing" without a belief.
 std::string believedText(const pipeline::HiddenSpell* spell) {
@@ -192,10 +161,10 @@ int evalReasoningCommand(const QStringList& arguments) {
         throw InputError("the configuration turns the reasoner off (reasoning.enabled)");
       }
       description = reasoner->description();
-      const pipeline::RunSummary with =
-          play(input, params, matcher, perception_pipeline, std::move(reasoner));
+      const pipeline::RunSummary with = playScenario(input.scenario, input.seed, params, matcher,
+                                                     perception_pipeline, std::move(reasoner));
       const pipeline::RunSummary without =
-          play(input, params, matcher, perception_pipeline, nullptr);
+          playScenario(input.scenario, input.seed, params, matcher, perception_pipeline, nullptr);
       const json with_json = summaryJson(with);
       const json without_json = summaryJson(without);
       results.push_back({{"scenario", input.scenario.name},

@@ -51,7 +51,9 @@ void configureParser(QCommandLineParser& parser) {
       "  eval-perception  score the segmentation against the simulator's truth (anchorlab "
       "eval-perception --help)\n"
       "  eval-reasoning   the results tables with and without the DDC reasoner (anchorlab "
-      "eval-reasoning --help)");
+      "eval-reasoning --help)\n"
+      "  eval-tracking    MOTA, IDF1 and the shell game's answers over the shipped scenarios and "
+      "generated games (anchorlab eval-tracking --help)");
   parser.addHelpOption();
   parser.addVersionOption();
   addCommonOptions(parser);

@@ -8,6 +8,7 @@
 #include "config_command.hpp"
 #include "eval_perception_command.hpp"
 #include "eval_reasoning_command.hpp"
+#include "eval_tracking_command.hpp"
 #include "generate_command.hpp"
 #include "gui_command.hpp"
 #include "label_command.hpp"
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
       {"export", anchorlab::app::exportCommand},
       {"ros", anchorlab::app::rosNodeCommand},
       {"eval-perception", anchorlab::app::evalPerceptionCommand},
-      {"eval-reasoning", anchorlab::app::evalReasoningCommand}};
+      {"eval-reasoning", anchorlab::app::evalReasoningCommand},
+      {"eval-tracking", anchorlab::app::evalTrackingCommand}};
   for (const auto& [name, command] : kVerbs) {
     if (verb == name) {
       // Headless verbs need no display: a QCoreApplication is enough for argument parsing.

@@ -5,17 +5,8 @@
 # Usage: cli_generate_test.sh ANCHORLAB PYTHON3 SOURCE_DIR
 set -u
 anchorlab=$1 python=$2 source_dir=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
-}
-contains() { grep -qF -- "$2" "$1" || { echo "  '$1' lacks '$2':"; sed 's/^/    /' "$1"; return 1; }; }
-one_line() { [ "$(wc -l <"$1")" -eq 1 ] || { echo "  '$1' is not one line:"; cat "$1"; return 1; }; }
-validate() { "$python" "$source_dir/tests/app/validate_json.py" "$source_dir/resources/schemas/$1" "$2" >"$work/validate.out" 2>&1 || { cat "$work/validate.out"; return 1; }; }
+# shellcheck source=cli_support.sh
+. "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"
 field() {  # field FILE PYTHON-EXPRESSION-OF-d EXPECTED
   local got
   got=$("$python" -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1")
@@ -102,5 +93,4 @@ check "unwritable --out: exit 1" [ $? -eq 1 ]
 check "unwritable --out: one line" one_line "$work/nodir.err"
 check "unwritable --out: names the file" contains "$work/nodir.err" "$work/missing/dir/g.json"
 
-echo "cli_generate_test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -5,17 +5,8 @@
 # Usage: cli_labels_test.sh ANCHORLAB PYTHON3 SOURCE_DIR
 set -u
 anchorlab=$1 python=$2 source_dir=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
-}
-contains() { grep -qF -- "$2" "$1" || { echo "  '$1' lacks '$2':"; sed 's/^/    /' "$1"; return 1; }; }
-one_line() { [ "$(wc -l <"$1")" -eq 1 ] || { echo "  '$1' is not one line:"; cat "$1"; return 1; }; }
-validate() { "$python" "$source_dir/tests/app/validate_json.py" "$source_dir/resources/schemas/$1" "$2" >"$work/validate.out" 2>&1 || { cat "$work/validate.out"; return 1; }; }
+# shellcheck source=cli_support.sh
+. "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"
 is_png() { head -c 8 "$1" | od -An -c | grep -q 'P   N   G'; }
 
 "$anchorlab" label --help >"$work/help" 2>&1
@@ -152,5 +143,4 @@ for args in "--balance -1" "--routine-stride 0" "--perception magic" "--first-va
   check "label $args: no store" [ ! -e "$work/bad.sqlite" ]
 done
 
-echo "cli_labels_test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

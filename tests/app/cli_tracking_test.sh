@@ -6,18 +6,8 @@
 # Usage: cli_tracking_test.sh ANCHORLAB PYTHON3 SOURCE_DIR
 set -u
 anchorlab=$1 python=$2 source_dir=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
-}
-contains() { grep -qF -- "$2" "$1" || { echo "  '$1' lacks '$2':"; sed 's/^/    /' "$1"; return 1; }; }
-lacks() { ! grep -qF -- "$2" "$1" || { echo "  '$1' has '$2'"; return 1; }; }
-one_line() { [ "$(wc -l <"$1")" -eq 1 ] || { echo "  '$1' is not one line:"; cat "$1"; return 1; }; }
-validate() { "$python" "$source_dir/tests/app/validate_json.py" "$source_dir/resources/schemas/$1" "$2" >"$work/validate.out" 2>&1 || { cat "$work/validate.out"; return 1; }; }
+# shellcheck source=cli_support.sh
+. "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"
 py() { "$python" - "$@" >"$work/py.out" 2>&1 || { sed 's/^/  /' "$work/py.out"; return 1; }; }
 
 "$anchorlab" run --help >"$work/help" 2>&1
@@ -173,5 +163,31 @@ check "unwritable --mot: exit != 0" [ $? -ne 0 ]
 check "unwritable --mot: names the file" contains "$work/nodir.err" "$work/no/such/dir/h.txt"
 check "unwritable --mot: no sidecar" [ ! -e "$work/no/such/dir/h.txt.ids.csv" ]
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+
+# eval-tracking: a shipped scenario and generated game 1 (3 cups, 17 s), true masks without the
+# reasoner to keep it short; two processes give the figures one process gives.
+"$anchorlab" eval-tracking --scenario simple-occlusion --games 1 --perception oracle --no-reasoning \
+  --jobs 2 --json "$work/evalt2.json" >"$work/evalt2.out" 2>"$work/evalt2.err"
+check "eval-tracking --jobs 2 exits 0" [ $? -eq 0 ]
+check "eval-tracking JSON matches its schema" validate eval-tracking.schema.json "$work/evalt2.json"
+check "eval-tracking prints the scenario table" contains "$work/evalt2.out" "| simple-occlusion | 241 |"
+check "eval-tracking prints the game's row" contains "$work/evalt2.out" "| 1 | 3 |"
+check "eval-tracking prints the pooled games" contains "$work/evalt2.out" "shell games: right holder believed and re-acquired in"
+"$anchorlab" eval-tracking --scenario simple-occlusion --games 1 --perception oracle --no-reasoning \
+  --jobs 1 --json "$work/evalt1.json" >"$work/evalt1.out" 2>&1
+check "eval-tracking --jobs 1 exits 0" [ $? -eq 0 ]
+check "eval-tracking: the same figures in one process and in two" py "$work/evalt1.json" "$work/evalt2.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+strip = lambda r: {k: v for k, v in r.items() if k != 'seconds'}
+assert [strip(r) for r in a['results']] == [strip(r) for r in b['results']], 'results differ'
+assert a['totals'] == b['totals'], 'totals differ'
+assert (a['jobs'], b['jobs']) == (1, 2), (a['jobs'], b['jobs'])
+t = a['totals']['games']
+assert t['inputs'] == 1 and t['frames'] == a['results'][1]['frames'], t
+PY
+"$anchorlab" eval-tracking --games -1 >/dev/null 2>"$work/err"
+check "eval-tracking --games -1: exit 1" [ $? -eq 1 ]
+check "eval-tracking --games -1: one line naming it" sh -c "grep -qF -- '--games: expected a whole number' '$work/err' && [ \$(wc -l <'$work/err') -eq 1 ]"
+
+finish
