@@ -10,7 +10,7 @@ endif()
 
 # The command line as a user runs it, in four scripts that run in parallel (tests/app/cli_*.sh,
 # sharing cli_support.sh), so one slow step fails only its own part and says which.
-foreach(part basics learning ros perception)
+foreach(part basics scenarios learning ros perception)
   add_test(NAME app_cli_${part}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_${part}_test.sh
             $<TARGET_FILE:anchorlab> $<TARGET_FILE:anchorlab_make_test_models>

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# The anchorlab executable as a user runs it: help, version, config, the window offscreen,
-# headless runs of the built-in inputs and every shipped scenario, matcher models, and every
-# kind of bad input (one clear line, exit code != 0, no report left behind, an existing report
-# untouched).
+# The anchorlab executable as a user runs it: help, version, config, the window offscreen, the
+# built-in percept sequence, matcher models, and every kind of bad input (one clear line, exit
+# code != 0, no report left behind, an existing report untouched).
 # Usage: $0 ANCHORLAB MAKE_TEST_MODELS PYTHON3 SOURCE_DIR
 set -u
 anchorlab=$1 make_models=$2 python=$3 source_dir=$4
@@ -51,15 +50,6 @@ QT_QPA_PLATFORM=offscreen QT_QPA_OFFSCREEN_NO_GLX=1 "$anchorlab" --after 3 >/dev
 check "--after without --screenshot: exit 2" [ $? -eq 2 ]
 check "--after without --screenshot: says so" contains "$work/after.err" "--after"
 
-# By default the simulator plays the shell game.
-"$anchorlab" run >"$work/default.out" 2>&1
-check "default run exits 0" [ $? -eq 0 ]
-check "default run plays the shell game" contains "$work/default.out" "input: builtin:shell-game"
-check "default matcher is the shipped SVM" contains "$work/default.out" "matcher: nu-SVM (nu 0.10, INTER kernel"
-check "default matcher names its model" contains "$work/default.out" "builtin:models/matcher/default.yml"
-check "default run reasons with the shipped model" contains "$work/default.out" "reasoner: DDC particle filter (300 particles, seed 1, builtin:models/reasoning/shell-game.pl)"
-check "default run: the block believed in its cup and re-acquired" contains "$work/default.out" "right; re-acquired as block-1"
-
 # The built-in percept sequence, headless, with a report that matches its schema.
 "$anchorlab" run --percepts builtin:tabletop --matcher rule --report "$work/builtin.json" >"$work/builtin.out" 2>&1
 check "builtin run exits 0" [ $? -eq 0 ]
@@ -69,29 +59,6 @@ check "builtin report matches its schema" validate run-report.schema.json "$work
 check "builtin report: 4 objects, 4 anchors" "$python" -c "
 import json,sys; r=json.load(open('$work/builtin.json'))
 s=r['summary']; sys.exit(0 if (s['truth_objects'],s['anchors'],s['identity_switches'])==(4,4,0) else 1)"
-
-# A simulated scenario, rendered and segmented by ground truth, with a report that matches its
-# schema; the same seed gives the same report, another seed another one.
-"$anchorlab" run --scenario simple-occlusion --particles 50 --report "$work/occlusion.json" >"$work/occlusion.out" 2>&1
-check "scenario run exits 0" [ $? -eq 0 ]
-check "scenario run names its input" contains "$work/occlusion.out" "input: builtin:simple-occlusion"
-check "scenario report matches its schema" validate run-report.schema.json "$work/occlusion.json"
-check "scenario report: kind scenario, 3 objects" "$python" -c "
-import json,sys; r=json.load(open('$work/occlusion.json'))
-sys.exit(0 if r['input']['kind']=='scenario' and r['summary']['truth_objects']==3 else 1)"
-"$anchorlab" run --scenario simple-occlusion --particles 50 --report "$work/occlusion2.json" >/dev/null 2>&1
-check "same seed, same report" cmp -s "$work/occlusion.json" "$work/occlusion2.json"
-"$anchorlab" run --scenario simple-occlusion --particles 50 --seed 99 --report "$work/occlusion3.json" >/dev/null 2>&1
-check "another seed, another report" bash -c "! cmp -s '$work/occlusion.json' '$work/occlusion3.json'"
-# Every shipped scenario plays through (simple-occlusion and the default shell game ran above).
-for name in moving-occluded unexpected-reveal apple-skin hard-cases; do
-  "$anchorlab" run --scenario "$name" --particles 50 --report "$work/$name.json" >"$work/$name.out" 2>&1
-  check "scenario $name runs" [ $? -eq 0 ]
-  check "scenario $name report matches its schema" validate run-report.schema.json "$work/$name.json"
-done
-cp "$source_dir/resources/scenarios/simple-occlusion.json" "$work/mine.json"
-"$anchorlab" run --scenario "$work/mine.json" --no-reasoning >"$work/mine.out" 2>&1
-check "scenario file by path" contains "$work/mine.out" "input: $work/mine.json"
 
 # A percept file given by path, and a plain OpenCV SVM as the matcher.
 "$make_models" "$work" || failed=$((failed + 1))

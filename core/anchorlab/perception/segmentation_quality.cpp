@@ -33,9 +33,9 @@ bool hasReturn(const cv::Mat& points, int index) {
   return std::isfinite(points.at<cv::Vec3f>(index / points.cols, index % points.cols)[2]);
 }
 
-}  // namespace
-
-int majorityObject(const sensing::FrameTruth& truth, const Segment& segment) {
+// The segment's pixels per instance id: [0] the background, [i + 1] truth object i.
+std::vector<std::size_t> pixelsPerInstance(const sensing::FrameTruth& truth,
+                                           const Segment& segment) {
   std::vector<std::size_t> counts(truth.object_ids.size() + 1, 0);
   for (const int index : segment.pixel_indices) {
     const std::uint16_t id =
@@ -44,6 +44,11 @@ int majorityObject(const sensing::FrameTruth& truth, const Segment& segment) {
       ++counts[id];
     }
   }
+  return counts;
+}
+
+// The object with the most pixels in `counts`, or −1 when none has any.
+int majorityOf(const std::vector<std::size_t>& counts) {
   std::size_t best = 0;
   for (std::size_t id = 1; id < counts.size(); ++id) {
     if (counts[id] > counts[best]) {
@@ -53,17 +58,16 @@ int majorityObject(const sensing::FrameTruth& truth, const Segment& segment) {
   return best == 0 ? -1 : static_cast<int>(best) - 1;
 }
 
+}  // namespace
+
+int majorityObject(const sensing::FrameTruth& truth, const Segment& segment) {
+  return majorityOf(pixelsPerInstance(truth, segment));
+}
+
 std::vector<int> coveredObjects(const sensing::FrameTruth& truth, const Segment& segment,
                                 double min_fraction) {
-  std::vector<std::size_t> counts(truth.object_ids.size() + 1, 0);
-  for (const int index : segment.pixel_indices) {
-    const std::uint16_t id =
-        truth.instance.at<std::uint16_t>(index / truth.instance.cols, index % truth.instance.cols);
-    if (id < counts.size()) {
-      ++counts[id];
-    }
-  }
-  const int majority = majorityObject(truth, segment);
+  const std::vector<std::size_t> counts = pixelsPerInstance(truth, segment);
+  const int majority = majorityOf(counts);
   const double needed = min_fraction * static_cast<double>(segment.pixel_indices.size());
   std::vector<int> covered;
   for (std::size_t id = 1; id < counts.size(); ++id) {
