@@ -123,14 +123,18 @@ std::vector<bool> OrganizedSegmenter::findPlanes(
   refinement->setDistanceThreshold(
       static_cast<float>(params_.plane_distance_threshold_m * params_.plane_refine_factor), false);
   segmentation.setRefinementComparator(refinement);
-  std::vector<pcl::PlanarRegion<pcl::PointXYZ>,
-              Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZ>>>
-      regions;
+  std::vector<Eigen::Vector4f, Eigen::aligned_allocator<Eigen::Vector4f>> centroids;
+  std::vector<Eigen::Matrix3f, Eigen::aligned_allocator<Eigen::Matrix3f>> covariances;
   std::vector<pcl::PointIndices> inliers;
   auto labels = pcl::make_shared<pcl::PointCloud<pcl::Label>>();
   std::vector<pcl::PointIndices> label_indices;
-  std::vector<pcl::PointIndices> boundaries;
-  segmentation.segmentAndRefine(regions, planes, inliers, labels, label_indices, boundaries);
+  // segmentAndRefine's segment and refine steps, without the contour it then traces around each
+  // plane: nothing here uses the contour, and PCL 1.13's tracer
+  // (OrganizedConnectedComponentSegmentation::findLabeledRegionBoundary) never ends on some
+  // label images, growing its index list until memory runs out (a generated shell game,
+  // seed 100004, reached 10.7 GB).
+  segmentation.segment(planes, inliers, centroids, covariances, *labels, label_indices);
+  segmentation.refine(planes, inliers, labels, label_indices);
 
   std::vector<bool> on_plane(cloud->size(), false);
   for (const pcl::PointIndices& plane : inliers) {
