@@ -140,21 +140,27 @@ TEST(AnchoringSystemMotion, AReappearanceIsComparedWithWhereTheAnchorWasGoing) {
   EXPECT_GT(with, without);
 }
 
-TEST(AnchoringSystemMotion, TwoTouchingObjectsSegmentedAsOneKeepBothAnchors) {
-  AnchoringSystem system = systemWith(true);
-  const Eigen::Vector3d cup(0.09, 0.09, 0.1);
+const Eigen::Vector3d kCup(0.09, 0.09, 0.1);
+
+// Two identical cups 20 cm apart close in at 0.2 m/s each for 8 frames; returns the time of the
+// next frame, when they touch at x = 0.
+double twinsCloseIn(AnchoringSystem& system) {
   double t = 0.0;
-  // Two identical cups 20 cm apart close in at 0.2 m/s each.
-  auto left_x = [](double s) { return -0.1 + 0.2 * s; };
-  auto right_x = [](double s) { return 0.1 - 0.2 * s; };
   for (int i = 0; i < 8; ++i, t += kFrame) {
-    system.process({makePercept("l", "cup", 0, {left_x(t), 0.5, 0.05}, cup, t),
-                    makePercept("r", "cup", 0, {right_x(t), 0.5, 0.05}, cup, t)},
+    system.process({makePercept("l", "cup", 0, {-0.1 + 0.2 * t, 0.5, 0.05}, kCup, t),
+                    makePercept("r", "cup", 0, {0.1 - 0.2 * t, 0.5, 0.05}, kCup, t)},
                    t);
   }
+  return t;
+}
+
+TEST(AnchoringSystemMotion, TwoTouchingObjectsSegmentedAsOneKeepBothAnchors) {
+  AnchoringSystem system = systemWith(true);
+  const Eigen::Vector3d& cup = kCup;
+  double t = twinsCloseIn(system);
   ASSERT_EQ(system.world().anchors().size(), 2u);
   // Touching: one segment twice as wide, centred between them.
-  const double mid = (left_x(t) + right_x(t)) / 2.0;
+  const double mid = 0.0;
   system.process({makePercept("m", "cup", 0, {mid, 0.5, 0.05}, {0.2, 0.09, 0.1}, t)}, t);
   const Anchor& a = system.world().anchors()[0];
   const Anchor& b = system.world().anchors()[1];
@@ -182,15 +188,8 @@ TEST(AnchoringSystemMotion, ASegmentOfTwinsTheMatcherRejectsIsNoNewObject) {
   RuleMatcher::Params strict;
   strict.threshold = 0.97;
   AnchoringSystem system(AnchoringSystem::Params{}, std::make_shared<RuleMatcher>(strict));
-  const Eigen::Vector3d cup(0.09, 0.09, 0.1);
-  double t = 0.0;
-  auto left_x = [](double s) { return -0.1 + 0.2 * s; };
-  auto right_x = [](double s) { return 0.1 - 0.2 * s; };
-  for (int i = 0; i < 8; ++i, t += kFrame) {
-    system.process({makePercept("l", "cup", 0, {left_x(t), 0.5, 0.05}, cup, t),
-                    makePercept("r", "cup", 0, {right_x(t), 0.5, 0.05}, cup, t)},
-                   t);
-  }
+  const Eigen::Vector3d& cup = kCup;
+  double t = twinsCloseIn(system);
   const FrameDecision merged =
       system.process({makePercept("m", "cup", 0, {0.0, 0.5, 0.05}, {0.2, 0.09, 0.1}, t)}, t);
   ASSERT_EQ(merged.events.size(), 1u);
