@@ -95,6 +95,7 @@ add_library(anchorlab_core STATIC
   anchorlab/learning/matcher_trainer.cpp
   anchorlab/learning/training_run.cpp
   anchorlab/learning/label_store.cpp
+  anchorlab/learning/label_store_schema.cpp
   anchorlab/learning/label_store_csv.cpp
   anchorlab/learning/oracle_labeller.cpp
   anchorlab/learning/decision_kind.cpp

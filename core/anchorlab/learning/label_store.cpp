@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -10,146 +9,24 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/learning/label_store_schema.hpp>
+#include <anchorlab/learning/sqlite_support.hpp>
 
 namespace anchorlab::learning {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kApplication = "anchorlab-labels";
-// Another process (the label command, the GUI) may hold the write lock for a moment.
-constexpr int kBusyTimeoutMs = 5000;
-
-// AUTOINCREMENT so that an id is never handed out twice: an undo that names a removed decision
-// can never remove a later one. The partial unique index makes "at most one label 1 per
-// decision" a property of the file, not only of this code.
-constexpr const char* kSchemaSql = R"sql(
-CREATE TABLE meta (
-  key TEXT PRIMARY KEY NOT NULL,
-  value TEXT NOT NULL
-);
-CREATE TABLE decisions (
-  id INTEGER PRIMARY KEY AUTOINCREMENT,
-  annotator TEXT NOT NULL,
-  session TEXT NOT NULL,
-  frame_time_s REAL NOT NULL,
-  percept_id TEXT NOT NULL,
-  k_s REAL NOT NULL,
-  created TEXT NOT NULL,
-  kind TEXT NOT NULL DEFAULT 'unknown'
-);
-CREATE TABLE labels (
-  decision_id INTEGER NOT NULL REFERENCES decisions (id) ON DELETE CASCADE,
-  position INTEGER NOT NULL,
-  anchor_id TEXT NOT NULL,
-  s_class REAL NOT NULL,
-  s_color REAL NOT NULL,
-  s_position REAL NOT NULL,
-  s_size REAL NOT NULL,
-  s_time REAL NOT NULL,
-  label INTEGER NOT NULL CHECK (label IN (0, 1)),
-  PRIMARY KEY (decision_id, position)
-);
-CREATE UNIQUE INDEX labels_one_match ON labels (decision_id) WHERE label = 1;
-)sql";
+using sqlite::SqliteFailure;
+using sqlite::Statement;
+using sqlite::Transaction;
+using store_schema::checkLabelStore;
 
 // Rows of every decision joined with its candidates, in decision then candidate order.
 constexpr const char* kSelectRowsSql =
     "SELECT d.id, d.annotator, d.session, d.frame_time_s, d.percept_id, l.anchor_id, l.s_class, "
     "l.s_color, l.s_position, l.s_size, l.s_time, d.k_s, l.label, d.created, d.kind "
     "FROM decisions AS d JOIN labels AS l ON l.decision_id = d.id ORDER BY d.id, l.position";
-
-// A failed SQLite call; the public functions turn it into an InputError naming the file.
-class SqliteFailure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-void exec(sqlite3* db, const char* sql) {
-  char* message = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message != nullptr ? message : sqlite3_errmsg(db);
-    sqlite3_free(message);
-    throw SqliteFailure(text);
-  }
-}
-
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
-      throw SqliteFailure(sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(statement_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  void bind(int index, double value) { check(sqlite3_bind_double(statement_, index, value)); }
-  void bind(int index, std::int64_t value) { check(sqlite3_bind_int64(statement_, index, value)); }
-  void bind(int index, const std::string& text) {
-    check(sqlite3_bind_text64(statement_, index, text.data(), text.size(), SQLITE_TRANSIENT,
-                              SQLITE_UTF8));
-  }
-  void bindNull(int index) { check(sqlite3_bind_null(statement_, index)); }
-
-  /// True when a row is ready, false when the statement is done.
-  bool step() {
-    const int rc = sqlite3_step(statement_);
-    if (rc == SQLITE_ROW) {
-      return true;
-    }
-    if (rc == SQLITE_DONE) {
-      return false;
-    }
-    throw SqliteFailure(sqlite3_errmsg(db_));
-  }
-  void reset() {
-    sqlite3_reset(statement_);
-    sqlite3_clear_bindings(statement_);
-  }
-
-  std::int64_t integer(int column) const { return sqlite3_column_int64(statement_, column); }
-  double real(int column) const { return sqlite3_column_double(statement_, column); }
-  std::string text(int column) const {
-    const auto* data = reinterpret_cast<const char*>(sqlite3_column_text(statement_, column));
-    return data != nullptr
-               ? std::string(data,
-                             static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)))
-               : std::string();
-  }
-
- private:
-  void check(int rc) const {
-    if (rc != SQLITE_OK) {
-      throw SqliteFailure(sqlite3_errmsg(db_));
-    }
-  }
-
-  sqlite3* db_;
-  sqlite3_stmt* statement_ = nullptr;
-};
-
-// Rolls back unless committed, so an exception anywhere inside leaves the file as it was.
-class Transaction {
- public:
-  explicit Transaction(sqlite3* db) : db_(db) { exec(db, "BEGIN IMMEDIATE"); }
-  ~Transaction() {
-    if (!committed_) {
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    }
-  }
-  Transaction(const Transaction&) = delete;
-  Transaction& operator=(const Transaction&) = delete;
-  void commit() {
-    exec(db_, "COMMIT");
-    committed_ = true;
-  }
-
- private:
-  sqlite3* db_;
-  bool committed_ = false;
-};
 
 // Inserts decisions with two prepared statements, inside the caller's transaction.
 class DecisionWriter {
@@ -236,140 +113,6 @@ void validateDecision(const Decision& decision) {
   }
 }
 
-std::int64_t schemaObjectCount(sqlite3* db) {
-  Statement count(db, "SELECT count(*) FROM sqlite_master");
-  count.step();
-  return count.integer(0);
-}
-
-// True when the file is a readable SQLite database without any schema (new, or empty). Only
-// reads: sqlite3_open_v2 reads nothing, so a garbage or truncated file fails here, at its first
-// statement, before anything could be written. quick_check reads every page, catching damage
-// further in (a fraction of a second even for a large store).
-bool checkReadable(sqlite3* db, const std::string& path) {
-  try {
-    const bool empty = schemaObjectCount(db) == 0;
-    Statement check(db, "PRAGMA quick_check(1)");
-    if (check.step() && check.text(0) != "ok") {
-      std::string problem = check.text(0);  // may span lines; the message is one
-      std::replace(problem.begin(), problem.end(), '\n', ' ');
-      throw SqliteFailure(problem);
-    }
-    return empty;
-  } catch (const SqliteFailure& failure) {
-    throw InputError(path + ": not a SQLite database (" + failure.what() + ")");
-  }
-}
-
-// Creates the schema in one transaction; false when another process created one first.
-bool createSchema(sqlite3* db) {
-  Transaction transaction(db);
-  if (schemaObjectCount(db) != 0) {
-    return false;
-  }
-  exec(db, kSchemaSql);
-  Statement meta(db, "INSERT INTO meta (key, value) VALUES (?1, ?2)");
-  meta.bind(1, std::string("schema_version"));
-  meta.bind(2, std::to_string(LabelStore::kSchemaVersion));
-  meta.step();
-  meta.reset();
-  meta.bind(1, std::string("application"));
-  meta.bind(2, std::string(kApplication));
-  meta.step();
-  transaction.commit();
-  return true;
-}
-
-// Only reads, so a refused file keeps its bytes. Returns the file's schema version.
-long long checkLabelStore(sqlite3* db, const std::string& path) {
-  const std::string not_ours = path + ": not an anchorlab label store";
-  std::string version_text;
-  try {
-    Statement has_meta(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?1");
-    has_meta.bind(1, std::string("meta"));
-    if (!has_meta.step() || has_meta.integer(0) == 0) {
-      throw InputError(not_ours);
-    }
-    Statement value(db, "SELECT value FROM meta WHERE key = ?1");
-    value.bind(1, std::string("application"));
-    if (!value.step() || value.text(0) != kApplication) {
-      throw InputError(not_ours);
-    }
-    value.reset();
-    value.bind(1, std::string("schema_version"));
-    if (!value.step()) {
-      throw InputError(not_ours);
-    }
-    version_text = value.text(0);
-  } catch (const SqliteFailure&) {
-    // A "meta" table of some other shape.
-    throw InputError(not_ours);
-  }
-  std::size_t used = 0;
-  long long version = 0;
-  try {
-    version = std::stoll(version_text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != version_text.size() || version < 1) {
-    throw InputError(path + ": label store has an invalid schema_version '" + version_text + "'");
-  }
-  if (version > LabelStore::kSchemaVersion) {
-    throw InputError(path + ": label store schema " + std::to_string(version) +
-                     " is newer than this anchorlab (" +
-                     std::to_string(LabelStore::kSchemaVersion) + "); nothing was changed");
-  }
-  return version;
-}
-
-// Brings a store of an older schema to this one in one transaction: a killed process leaves
-// it at the old schema, whole, and the next open migrates it again. Re-reads the version
-// inside the transaction, since another process may have migrated it meanwhile.
-void migrate(sqlite3* db, const std::string& path) {
-  Transaction transaction(db);
-  const long long version = checkLabelStore(db, path);
-  if (version >= LabelStore::kSchemaVersion) {
-    return;
-  }
-  if (version == 1) {
-    // Schema 2: the decision's kind; the decisions of before did not know theirs.
-    exec(db, "ALTER TABLE decisions ADD COLUMN kind TEXT NOT NULL DEFAULT 'unknown'");
-  }
-  Statement set(db, "UPDATE meta SET value = ?1 WHERE key = 'schema_version'");
-  set.bind(1, std::to_string(LabelStore::kSchemaVersion));
-  set.step();
-  transaction.commit();
-}
-
-// Changing the journal mode takes an exclusive lock and may answer SQLITE_BUSY without going
-// through the busy handler while another process opens the same new store; try again until
-// the busy timeout has passed.
-void execRetryingWhileBusy(sqlite3* db, const char* sql) {
-  for (int waited_ms = 0;; waited_ms += 10) {
-    char* message = nullptr;
-    const int code = sqlite3_exec(db, sql, nullptr, nullptr, &message);
-    if (code == SQLITE_OK) {
-      return;
-    }
-    const std::string text = message != nullptr ? message : sqlite3_errmsg(db);
-    sqlite3_free(message);
-    if ((code & 0xff) != SQLITE_BUSY || waited_ms >= kBusyTimeoutMs) {
-      throw SqliteFailure(text);
-    }
-    sqlite3_sleep(10);
-  }
-}
-
-void configure(sqlite3* db) {
-  // WAL lets readers (training, the GUI) work while a labeller writes. synchronous=NORMAL in WAL
-  // mode is durable across a killed process: a commit has reached the operating system before
-  // COMMIT returns; only a power loss or OS crash may lose the last commits, never corrupt.
-  execRetryingWhileBusy(db, "PRAGMA journal_mode = WAL");
-  exec(db, "PRAGMA synchronous = NORMAL");
-  exec(db, "PRAGMA foreign_keys = ON");
-}
-
 bool sameFile(const std::string& a, const std::string& b) {
   std::error_code error;
   return a == b || fs::equivalent(a, b, error);
@@ -435,18 +178,18 @@ LabelStore LabelStore::open(const std::string& path) {
     throw InputError(path + ": cannot open (" + message + ")");
   }
   sqlite3* db = database->handle;
-  sqlite3_busy_timeout(db, kBusyTimeoutMs);
-  const bool empty = checkReadable(db, path);
+  sqlite3_busy_timeout(db, sqlite::kBusyTimeoutMs);
+  const bool empty = store_schema::checkReadable(db, path);
   // Refuses newer or foreign files before anything could be written.
   const bool old_schema = !empty && checkLabelStore(db, path) < LabelStore::kSchemaVersion;
   try {
-    configure(db);
+    store_schema::configure(db);
     // A failure here leaves an empty database, which the next open sets up.
-    if (empty && !createSchema(db)) {
+    if (empty && !store_schema::createSchema(db)) {
       checkLabelStore(db, path);
     }
     if (old_schema) {
-      migrate(db, path);
+      store_schema::migrate(db, path);
     }
   } catch (const SqliteFailure& failure) {
     throw InputError(path + ": cannot set up the label store (" + failure.what() + ")");
