@@ -8,9 +8,9 @@ if(NOT ANCHORLAB_PYTHON3)
   find_program(ANCHORLAB_PYTHON3 python3 REQUIRED)
 endif()
 
-# The command line as a user runs it, in four scripts that run in parallel (tests/app/cli_*.sh,
+# The command line as a user runs it, in six scripts that run in parallel (tests/app/cli_*.sh,
 # sharing cli_support.sh), so one slow step fails only its own part and says which.
-foreach(part basics scenarios learning ros perception)
+foreach(part basics default scenarios learning ros perception)
   add_test(NAME app_cli_${part}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_${part}_test.sh
             $<TARGET_FILE:anchorlab> $<TARGET_FILE:anchorlab_make_test_models>

@@ -1,31 +1,11 @@
 #!/usr/bin/env bash
-# Headless runs as a user makes them: the default shell game with the shipped models and the
-# reasoner, a simulated scenario's report and its seeds, and every shipped scenario.
+# Headless runs as a user makes them: a simulated scenario's report and its seeds, and every
+# shipped scenario (the default run is cli_default_test.sh).
 # Usage: $0 ANCHORLAB MAKE_TEST_MODELS PYTHON3 SOURCE_DIR
 set -u
 anchorlab=$1 make_models=$2 python=$3 source_dir=$4
 # shellcheck source=cli_support.sh
 . "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"
-
-# By default the simulator plays the shell game.
-"$anchorlab" run --report "$work/default.json" >"$work/default.out" 2>&1
-check "default run exits 0" [ $? -eq 0 ]
-check "default run plays the shell game" contains "$work/default.out" "input: builtin:shell-game"
-check "default matcher is the shipped SVM" contains "$work/default.out" "matcher: nu-SVM (nu 0.10, INTER kernel"
-check "default matcher names its model" contains "$work/default.out" "builtin:models/matcher/default.yml"
-check "default run reasons with the shipped model" contains "$work/default.out" "reasoner: DDC particle filter (300 particles, seed 1, builtin:models/reasoning/shell-game.pl)"
-check "default run: the block believed in its cup and re-acquired" contains "$work/default.out" "right; re-acquired as block-1"
-# Three identical cups and a block, and nothing brought in: four anchors, no phantom cup.
-check "default run: one anchor per object" contains "$work/default.out" "4 anchors (4 acquire,"
-check "default run: no spurious acquisition" contains "$work/default.out" "0 spurious acquisitions"
-check "default run: no identity switch" contains "$work/default.out" "truth: 4 objects, 0 identity switches"
-# PCL segments two touching cups as one during the shuffle: the cup without a percept is kept,
-# merged with the one that has the segment, and comes back under its own id.
-check "default run: PCL merged two cups, and both kept their anchors" "$python" -c "
-import json,sys; r=json.load(open('$work/default.json'))
-merged=[(f['frame'],a['id'],a['merged_with']) for f in r['frames'] for a in f['anchors'] if 'merged_with' in a]
-cups={a['id'] for f in r['frames'] for a in f['anchors'] if a['class']=='cup'}
-sys.exit(0 if merged and all(m[1].startswith('cup-') and m[2].startswith('cup-') for m in merged) and cups=={'cup-1','cup-2','cup-3'} else 1)"
 
 # A simulated scenario, rendered and segmented by ground truth, with a report that matches its
 # schema; the same seed gives the same report, another seed another one.
@@ -40,7 +20,8 @@ sys.exit(0 if r['input']['kind']=='scenario' and r['summary']['truth_objects']==
 check "same seed, same report" cmp -s "$work/occlusion.json" "$work/occlusion2.json"
 "$anchorlab" run --scenario simple-occlusion --particles 50 --seed 99 --report "$work/occlusion3.json" >/dev/null 2>&1
 check "another seed, another report" bash -c "! cmp -s '$work/occlusion.json' '$work/occlusion3.json'"
-# Every shipped scenario plays through (simple-occlusion and the default shell game ran above).
+# Every shipped scenario plays through (simple-occlusion ran above, the shell game in
+# cli_default_test.sh).
 for name in moving-occluded unexpected-reveal apple-skin hard-cases; do
   "$anchorlab" run --scenario "$name" --particles 50 --report "$work/$name.json" >"$work/$name.out" 2>&1
   check "scenario $name runs" [ $? -eq 0 ]
