@@ -108,6 +108,19 @@ exception_line(File, error(existence_error(source_sink, _), _), Line) :- !,
 exception_line(File, E, Line) :-
     format(string(Line), "~w: ~q", [File, E]).
 
+% The header of a program written for dcpf (Nitti's DC), e.g.
+%   :- use_module('../dcpf.pl'). :- set_options(default), set_query_propagation(true).
+%   :- set_inference(backward(lazy)). :- initialization(init).
+% It loads dcpf's libraries and sets dcpf's options: this reader has the language built in and
+% no such options, so the header is read and skipped, alone or as a conjunction.
+header_directive((A, B)) :- !, header_directive(A), header_directive(B).
+header_directive(Goal) :-
+    callable(Goal),
+    functor(Goal, Name, Arity),
+    memberchk(Name/Arity, [use_module/1, use_module/2, ensure_loaded/1, (initialization)/1,
+                           (initialization)/2, set_options/1, set_inference/1, set_debug/1,
+                           set_query_propagation/1, set_current2nextcopy/1]).
+
 % One clause of the model file.
 add_clause((:- include(Name)), Model, From:_Line) :- !,
     included_path(From, Name, Path),
@@ -119,11 +132,11 @@ add_clause((:- include(Name)), Model, From:_Line) :- !,
         throw(model_error(M))
     ).
 add_clause((:- Directive), _Model, _Where) :- !,
-    (   Directive = use_module(_) -> true      % the dcpf header: not needed here
-    ;   Directive = use_module(_, _) -> true
-    ;   Directive = set_options(_) -> true
-    ;   Directive = initialization(_) -> true
-    ;   throw(model_error("directives other than use_module/1 and include/1 are not run"))
+    (   header_directive(Directive)
+    ->  true
+    ;   format(string(M), "the directive ~q is not run: a model may have include/1 and the \c
+                          dcpf header (use_module, set_options, set_inference, ...)", [Directive]),
+        throw(model_error(M))
     ).
 add_clause(builtin(Goal), Model, _Where) :- !,
     assertz(ddc_builtin(Model, Goal)).

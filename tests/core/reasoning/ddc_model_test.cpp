@@ -69,6 +69,28 @@ late(X):t ~ val(1) <- true.
   fs::remove(path);
 }
 
+TEST(DdcModelTest, TheHeaderOfADcpfProgramIsReadAndSkipped) {
+  const std::string path = test::writeTempFile("header.pl", R"(:- use_module('../DC/dcpf.pl').
+:- use_module('../DC/random/sampling.pl').
+:- use_module(library(lists)).
+:- set_options(default), set_query_propagation(true).
+:- set_debug(false).
+:- set_inference(backward(lazy)).
+:- initialization(init).
+coin ~ finite([0.2:true, 0.8:false]).
+)");
+  EXPECT_EQ(problemsOf(path, "header"), "[]");
+  EXPECT_EQ(count("ddc_model:ddc_clause(header, static, coin, _, _, _)"), 1u);
+  fs::remove(path);
+  // Any other directive would run arbitrary code at load: refused, naming it.
+  const std::string other = test::writeTempFile("directive.pl", ":- shell('true').\nc ~ val(1).\n");
+  const std::string problems = problemsOf(other, "directive");
+  EXPECT_NE(problems.find(other + ":1: the directive shell(true) is not run"), std::string::npos)
+      << problems;
+  EXPECT_EQ(count("ddc_model:ddc_clause(directive, static, c, _, _, _)"), 1u);
+  fs::remove(other);
+}
+
 TEST(DdcModelTest, AMissingFileIsOneProblemAndReloadingReplacesTheModel) {
   EXPECT_NE(
       problemsOf("/no/such/model.pl", "missing").find("/no/such/model.pl: no such model file"),
