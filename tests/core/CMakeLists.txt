@@ -76,3 +76,15 @@ target_link_libraries(anchorlab_reasoning_tests PRIVATE anchorlab_reasoning anch
 target_compile_definitions(anchorlab_reasoning_tests PRIVATE
   ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_reasoning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# anchorlab's own Prolog, loaded by Debian's swipl as it is compiled in. The embedded runtime
+# prints a syntax error of these files and goes on without the clause, so a broken clause would
+# only show as a predicate that fails; here every error or warning fails the test.
+find_program(ANCHORLAB_SWIPL swipl)
+if(ANCHORLAB_SWIPL)
+  set(anchorlab_prolog_dir ${PROJECT_SOURCE_DIR}/core/anchorlab/reasoning)
+  add_test(NAME prolog_sources_load_cleanly
+    COMMAND ${ANCHORLAB_SWIPL} --on-error=status --on-warning=status -q
+            -g "load_files(['${anchorlab_prolog_dir}/prolog_bootstrap.pl', '${anchorlab_prolog_dir}/ddc_model.pl', '${anchorlab_prolog_dir}/ddc_distributions.pl', '${anchorlab_prolog_dir}/ddc_filter.pl'], []), halt")
+  set_tests_properties(prolog_sources_load_cleanly PROPERTIES LABELS core)
+endif()
