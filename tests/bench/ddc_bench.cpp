@@ -113,8 +113,9 @@ void shellGame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// 300 particles is the application's default (reasoning.particles).
 BENCHMARK(shellGame)
-    ->ArgsProduct({{100, 1000, 10000}, {4, 10, 20}})
+    ->ArgsProduct({{100, 300, 1000, 10000}, {4, 10, 20}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
 
