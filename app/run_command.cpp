@@ -76,6 +76,7 @@ int runCommand(const QStringList& arguments) {
     // The boxes of the hypotheses are the percepts' outline boxes, which only the frame views
     // carry; they cost a few milliseconds a frame, so only a run that exports pays for them.
     inputs.source->setFrameViews(parser.isSet("mot"));
+    inputs.source->setTruthDetail(parser.isSet("mot-truth"));
     const std::shared_ptr<pipeline::Reasoner> reasoner =
         reasonerFrom(parser, inputs.params.reasoning);
     if (!goals.isEmpty() && !reasoner) {

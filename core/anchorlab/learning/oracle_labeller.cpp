@@ -134,6 +134,8 @@ OracleLabeller::Counts OracleLabeller::label(pipeline::PerceptSource& source, La
                                              const std::string& session,
                                              pipeline::Reasoner* reasoner) const {
   anchoring::AnchoringSystem system(anchoring_, matcher_);
+  // The merge / split kind needs the truth objects each merged segment covers.
+  source.setTruthDetail(true);
   source.rewind();
   std::map<std::string, std::string> anchor_of_truth;
   std::map<std::string, TruthTrack> tracks;

@@ -40,10 +40,11 @@ bool PerceivingSource::next(PerceptFrame& frame) {
       frame.truth_visibility[rgbd.truth.object_ids[i]] =
           i < rgbd.truth.visible_fraction.size() ? rgbd.truth.visible_fraction[i] : 0.0;
     }
-    frame.truth_regions = truthRegions(rgbd.truth.instance, rgbd.points, rgbd.camera_to_target,
-                                       rgbd.truth.object_ids);
+    frame.truth_regions.clear();
     frame.truth_merged.clear();
-    if (!rgbd.truth.empty() && !rgbd.truth.instance.empty()) {
+    if (truth_detail_ && !rgbd.truth.empty() && !rgbd.truth.instance.empty()) {
+      frame.truth_regions = truthRegions(rgbd.truth.instance, rgbd.points, rgbd.camera_to_target,
+                                         rgbd.truth.object_ids);
       for (std::size_t i = 0; i < result.percepts.size() && i < result.segments.size(); ++i) {
         for (const int object : perception::coveredObjects(rgbd.truth, result.segments[i])) {
           frame.truth_merged[result.percepts[i].id].push_back(

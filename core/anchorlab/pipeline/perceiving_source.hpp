@@ -33,6 +33,7 @@ class PerceivingSource : public PerceptSource {
   bool next(PerceptFrame& frame) override;
   void rewind() override { frames_->rewind(); }
   void setFrameViews(bool on) override { frame_views_ = on; }
+  void setTruthDetail(bool on) override { truth_detail_ = on; }
 
   /// The frame and what perception made of it at the last next(); null before the first.
   const sensing::RgbdFrame* lastFrame() const { return last_frame_ ? &*last_frame_ : nullptr; }
@@ -48,6 +49,7 @@ class PerceivingSource : public PerceptSource {
   std::optional<perception::PerceptionResult> last_result_;
   WarningSink sink_;
   bool frame_views_ = false;
+  bool truth_detail_ = false;
 };
 
 }  // namespace anchorlab::pipeline

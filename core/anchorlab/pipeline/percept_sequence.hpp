@@ -23,10 +23,11 @@ struct PerceptFrame {
   /// its silhouette in view (visible pixels / pixels of its unoccluded silhouette, 0 hidden,
   /// 1 fully in view), object id → fraction. Empty without ground truth.
   std::map<std::string, double> truth_visibility;
-  /// Where the input knows it (the simulator): the image box and centre of every object with a
-  /// visible pixel, object id → region. Empty without ground truth.
+  /// Where the input knows it (the simulator) and PerceptSource::setTruthDetail is on: the image
+  /// box and centre of every object with a visible pixel, object id → region. Empty otherwise.
   std::map<std::string, TruthRegion> truth_regions;
-  /// Where the input knows it (the simulator, perceived by segmentation): percept id → the
+  /// Where the input knows it (the simulator, perceived by segmentation) and
+  /// PerceptSource::setTruthDetail is on: percept id → the
   /// other ground-truth objects its segment also covers (≥ 10 % of its pixels each; see
   /// perception::coveredObjects), for percepts of merged segments only. Oracle masks never merge.
   std::map<std::string, std::vector<std::string>> truth_merged;

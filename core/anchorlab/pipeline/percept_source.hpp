@@ -33,6 +33,10 @@ class PerceptSource {
   /// Whether next() also fills PerceptFrame::view (images, cloud, outlines) for views. Off by
   /// default, so headless runs pay nothing for it; sources without images ignore it.
   virtual void setFrameViews(bool on) { (void)on; }
+  /// Whether next() also fills PerceptFrame::truth_regions and truth_merged from the
+  /// simulator's instance image (for --mot-truth and labelling). Off by default: a pass over
+  /// the image per frame that runs, the window and the node do not need.
+  virtual void setTruthDetail(bool on) { (void)on; }
 };
 
 }  // namespace anchorlab::pipeline

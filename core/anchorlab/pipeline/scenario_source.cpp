@@ -45,8 +45,11 @@ bool ScenarioSource::next(PerceptFrame& frame) {
         i < last_render_->visible_fraction.size() ? last_render_->visible_fraction[i] : 0.0;
     object_ids.push_back(scene.objects[i].id);
   }
-  frame.truth_regions = truthRegions(last_render_->instance, last_render_->points,
-                                     last_render_->world_to_camera.inverse(), object_ids);
+  frame.truth_regions.clear();
+  if (truth_detail_) {
+    frame.truth_regions = truthRegions(last_render_->instance, last_render_->points,
+                                       last_render_->world_to_camera.inverse(), object_ids);
+  }
   frame.view.reset();
   if (frame_views_) {
     auto view =

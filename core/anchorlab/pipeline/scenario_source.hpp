@@ -28,6 +28,7 @@ class ScenarioSource : public PerceptSource {
   bool next(PerceptFrame& frame) override;
   void rewind() override { next_ = 0; }
   void setFrameViews(bool on) override { frame_views_ = on; }
+  void setTruthDetail(bool on) override { truth_detail_ = on; }
 
   const sim::ScenarioPlayer& player() const { return player_; }
   /// The frame rendered by the last next(), for views and recorders; null before the first.
@@ -41,6 +42,7 @@ class ScenarioSource : public PerceptSource {
   std::vector<std::string> class_labels_;
   std::size_t next_ = 0;
   bool frame_views_ = false;
+  bool truth_detail_ = false;
   std::optional<sim::RenderedFrame> last_render_;
 };
 
