@@ -184,6 +184,12 @@ anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_model.p
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_distributions.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
                      anchorlab::reasoning::detail kDdcDistributionsText)
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_compile.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_compile.cpp
+                     anchorlab::reasoning::detail kDdcCompileText)
+anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_particle.pl
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_particle.cpp
+                     anchorlab::reasoning::detail kDdcParticleText)
 anchorlab_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/anchorlab/reasoning/ddc_filter.pl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
                      anchorlab::reasoning::detail kDdcFilterText)
@@ -202,6 +208,8 @@ endforeach()
 add_library(anchorlab_reasoning STATIC
   ${ANCHORLAB_REASONING_MODEL_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_filter.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_compile.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_particle.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_distributions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_prolog_bootstrap.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_ddc_model.cpp

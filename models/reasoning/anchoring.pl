@@ -21,6 +21,15 @@ pos(A):t+1 ~ gaussian(P, Cov) <- observation(pos(A)) ~= P, observed_cov(Cov).
 % Hidden: a known anchor the camera does not see this frame.
 hidden(A):t+1 <- observation(unseen(A)) ~= true, pos(A):t ~= _.
 
+% Where the anchor was seen last: the observation, kept while it is hidden. The models read it,
+% and place_of/2, where they mean where the camera saw something: reading pos/1 itself would
+% sample the gaussian the filter keeps for it (README "Reasoning", lazy gaussians), and a
+% particle that samples cannot share its step with the particles equal to it.
+seen_at(A):t+1 ~ val(P) <- observation(pos(A)) ~= P.
+seen_at(A):t+1 ~ val(P) <- hidden(A):t+1, seen_at(A):t ~= P.
+% Where an anchor is at t+1: where it is seen, else where it is believed to be.
+place_of(A, P) := ( observation(pos(A)) ~= P0 -> P = P0 ; pos(A):t+1 ~= P ).
+
 % A hidden anchor that nothing moves stays where it was, a little less certain each frame.
 % occlusion.pl and shell-game.pl add what moves a hidden anchor, each with a clause of
 % moved_while_hidden/1, so the clauses for pos/1 exclude each other.

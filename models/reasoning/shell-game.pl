@@ -13,19 +13,19 @@ under(A, C):t+1 <- container(A):t+1 ~= C.
 
 % On the table under the container, wherever the container goes.
 pos(A):t+1 ~ gaussian([X, Y, Z], Cov) <-
-    hidden(A):t+1, container(A):t+1 ~= C, pos(C):t+1 ~= [X, Y, _], pos(A):t ~= [_, _, Z],
+    hidden(A):t+1, container(A):t+1 ~= C, place_of(C, [X, Y, _]), seen_at(A):t ~= [_, _, Z],
     carried_cov(Cov).
 moved_while_hidden(A) := contained(A).
 
 % Observation model: the container lifted clear of the object and the object still unseen.
 observation(unseen(A)):t+1 ~ finite([0.05:true, 0.95:false]) <-
-    container(A):t ~= C, pos(C):t+1 ~= [_, _, ZC], pos(A):t ~= [_, _, ZA], lift_clear(H),
+    container(A):t ~= C, place_of(C, [_, _, ZC]), seen_at(A):t ~= [_, _, ZA], lift_clear(H),
     ZC - ZA > H.
 
 containers_near(A, Cs) := findall_forward(C, container_near(A, C), Cs).
 container_near(A, C) :=
     observation(pos(C)) ~= PC, C \== A, class_of(C, Class), container_class(Class),
-    pos(A):t ~= PA, xy_distance(PA, PC, D), container_reach(R), D =< R, size_of(A, SA),
+    seen_at(A):t ~= PA, xy_distance(PA, PC, D), container_reach(R), D =< R, size_of(A, SA),
     size_of(C, SC), max_extent(SA, MA), max_extent(SC, MC), MA < MC.
 
 container_class(cup).

@@ -85,6 +85,6 @@ if(ANCHORLAB_SWIPL)
   set(anchorlab_prolog_dir ${PROJECT_SOURCE_DIR}/core/anchorlab/reasoning)
   add_test(NAME prolog_sources_load_cleanly
     COMMAND ${ANCHORLAB_SWIPL} --on-error=status --on-warning=status -q
-            -g "load_files(['${anchorlab_prolog_dir}/prolog_bootstrap.pl', '${anchorlab_prolog_dir}/ddc_model.pl', '${anchorlab_prolog_dir}/ddc_distributions.pl', '${anchorlab_prolog_dir}/ddc_filter.pl'], []), halt")
+            -g "load_files(['${anchorlab_prolog_dir}/prolog_bootstrap.pl', '${anchorlab_prolog_dir}/ddc_model.pl', '${anchorlab_prolog_dir}/ddc_distributions.pl', '${anchorlab_prolog_dir}/ddc_compile.pl', '${anchorlab_prolog_dir}/ddc_particle.pl', '${anchorlab_prolog_dir}/ddc_filter.pl'], []), halt")
   set_tests_properties(prolog_sources_load_cleanly PROPERTIES LABELS core)
 endif()

@@ -9,7 +9,8 @@
 %                               n x n covariance flattened row by row
 %   indepGaussians([(M, C), ...])  independent gaussian/2 draws, values concatenated in a list
 %   beta(A, B)                  on [0, 1], A, B > 0
-:- module(ddc_distributions, [ddc_seed/1, ddc_sample/2, ddc_density/3]).
+:- module(ddc_distributions, [ddc_seed/1, ddc_stream/1, ddc_random_float/1, ddc_sample/2,
+                              ddc_density/3, ddc_lazy_gaussians/0, ddc_condition/7]).
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -30,24 +31,46 @@ foreign_seed :-
     ddc_foreign:ddc_mvn_seed(S).
 mvn_sample(Mean, Cov, V) :- ddc_foreign:ddc_mvn_sample(Mean, Cov, V).
 mvn_density(Mean, Cov, X, P) :- ddc_foreign:ddc_mvn_density(Mean, Cov, X, P).
+ddc_stream(Parts) :- ddc_foreign:ddc_rng_seed(Parts).
+ddc_random_float(F) :- ddc_foreign:ddc_random_float(F).
+ddc_lazy_gaussians.
+ddc_condition(M, S, R, Y, P, M1, S1) :- ddc_foreign:ddc_gauss_condition(M, S, R, Y, P, M1, S1).
 :- else.
 foreign_seed.
 mvn_sample(_, _, _) :- fail.
 mvn_density(_, _, _, _) :- fail.
+ddc_stream(Parts) :- term_hash(Parts, H), set_random(seed(H)).
+ddc_random_float(F) :- F is random_float.
+ddc_lazy_gaussians :- fail.
+ddc_condition(_, _, _, _, _, _, _) :- fail.
 :- endif.
+
+%!  ddc_stream(+Parts) is det.
+%   Starts the stream of random numbers named by Parts, a list of integers (the filter's seed,
+%   the step, the particle group, the copy): every draw until the next call comes from it, so a
+%   group's draws do not depend on which groups were stepped before it, nor on which thread.
+%!  ddc_random_float(-F) is det.
+%   A uniform draw in [0, 1) from the current stream.
+%!  ddc_lazy_gaussians is semidet.
+%   True when gaussians may be kept unsampled (the foreign Kalman update is there).
+%!  ddc_condition(+M, +S, +R, +Y, -P, -M1, -S1) is semidet.
+%   A state N(M, S) observed as Y with noise N(0, R): P the density of Y, N(M1, S1) the
+%   posterior (the Kalman update). Fails on malformed arguments.
 
 %!  ddc_sample(+Distribution, -Value) is det.
 %   Throws domain_error(ddc_distribution, D) for a malformed distribution.
 ddc_sample(val(V), V) :- !.
 ddc_sample(finite(Pairs), V) :- !,
     finite_total(Pairs, Total),
-    U is random_float * Total,
+    ddc_random_float(R),
+    U is R * Total,
     pick(Pairs, U, V).
 ddc_sample(uniform(Values), V) :- !,
     must(is_list(Values), uniform(Values)),
     length(Values, N),
     must(N > 0, uniform(Values)),
-    I is random(N),
+    ddc_random_float(R),
+    I is min(N - 1, floor(R * N)),
     nth0(I, Values, V).
 ddc_sample(gaussian(Mean, Var), V) :- number(Mean), !,
     must(number(Var), gaussian(Mean, Var)),
@@ -127,8 +150,9 @@ pick([P:V|Rest], U, X) :-
 
 % Box-Muller.
 standard_normal(Z) :-
-    U1 is max(random_float, 1.0e-300),
-    U2 is random_float,
+    ddc_random_float(R1),
+    ddc_random_float(U2),
+    U1 is max(R1, 1.0e-300),
     Z is sqrt(-2 * log(U1)) * cos(2 * pi * U2).
 
 % Marsaglia and Tsang's method; shape < 1 through the boost U^(1/shape).
@@ -136,7 +160,8 @@ gamma_sample(Shape, X) :-
     (   Shape < 1
     ->  Shape1 is Shape + 1,
         gamma_sample(Shape1, Y),
-        U is max(random_float, 1.0e-300),
+        ddc_random_float(R),
+        U is max(R, 1.0e-300),
         X is Y * U ** (1 / Shape)
     ;   D is Shape - 1 / 3,
         C is 1 / sqrt(9 * D),
@@ -145,7 +170,8 @@ gamma_sample(Shape, X) :-
 gamma_loop(D, C, X) :-
     standard_normal(Z),
     V0 is 1 + C * Z,
-    U is max(random_float, 1.0e-300),
+    ddc_random_float(R),
+    U is max(R, 1.0e-300),
     (   V0 > 0,
         V is V0 ** 3,
         log(U) < 0.5 * Z * Z + D - D * V + D * log(V)

@@ -67,6 +67,7 @@ void DdcFilter::step(const std::vector<std::string>& evidence) {
   list += "]";
   PrologEngine::instance().solutions("ddc_filter:ddc_step(" + model_ + ", " + list +
                                      ", [resample_below(" + std::to_string(params_.resample_below) +
+                                     "), threads(" + std::to_string(std::max<std::size_t>(1, params_.threads)) +
                                      ")])");
   ++steps_;
 }
@@ -76,13 +77,14 @@ std::string DdcFilter::atom(const std::string& text) {
 }
 
 std::vector<QueryAnswer> DdcFilter::query(const std::string& goal) const {
+  // The answer list is named _A so that it is not written out as text with every answer.
   return answersOf("ddc_filter:ddc_query(" + model_ + ", (" + goal +
-                   "), A), member(G-P, A), term_string(G, Instance)");
+                   "), _A), member(_G-P, _A), term_string(_G, Instance)");
 }
 
 std::vector<QueryAnswer> DdcFilter::relations(const std::string& subject) const {
   return answersOf("ddc_filter:ddc_relations(" + model_ + ", " + quoted(subject) +
-                   ", A), member(G-P, A), term_string(G, Instance)");
+                   ", _A), member(_G-P, _A), term_string(_G, Instance)");
 }
 
 ParticleTable DdcFilter::particleValues(const std::vector<std::string>& variables,
@@ -126,6 +128,12 @@ std::vector<QueryAnswer> DdcFilter::answersOf(const std::string& goal) const {
   std::stable_sort(answers.begin(), answers.end(),
                    [](const auto& a, const auto& b) { return a.probability > b.probability; });
   return answers;
+}
+
+std::size_t DdcFilter::distinctParticles() const {
+  const std::vector<Bindings> rows =
+      PrologEngine::instance().solutions("ddc_filter:ddc_groups(" + model_ + ", G)");
+  return static_cast<std::size_t>(std::stoul(valueOf(rows.at(0), "G")));
 }
 
 double DdcFilter::effectiveSampleSize() const {

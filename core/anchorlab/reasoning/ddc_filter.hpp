@@ -44,6 +44,9 @@ class DdcFilter {
     /// Resample (systematically) when the effective sample size falls under this fraction of
     /// the particle count.
     double resample_below = 0.5;
+    /// Threads that step the particles (blocks of distinct particles, each on a Prolog thread
+    /// of its own). The beliefs are the same for every thread count.
+    std::size_t threads = 1;
   };
 
   /// Loads the model at `model_path`. Throws InputError naming every problem with its file
@@ -77,6 +80,9 @@ class DdcFilter {
   /// 1 / Σ w² over the normalised particle weights.
   double effectiveSampleSize() const;
   std::size_t particleCount() const { return params_.particles; }
+  /// How many of the particles are distinct: equal particles are kept and stepped once, and a
+  /// step that samples nothing (every gaussian kept unsampled) leaves them equal.
+  std::size_t distinctParticles() const;
   /// Steps taken since construction.
   std::size_t steps() const { return steps_; }
 

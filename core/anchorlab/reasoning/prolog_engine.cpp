@@ -12,6 +12,8 @@ namespace detail {
 extern const char kPrologBootstrapText[];
 extern const char kDdcModelText[];
 extern const char kDdcDistributionsText[];
+extern const char kDdcCompileText[];
+extern const char kDdcParticleText[];
 extern const char kDdcFilterText[];
 }  // namespace detail
 
@@ -87,6 +89,8 @@ PrologEngine::PrologEngine() {
       {"anchorlab_bootstrap", detail::kPrologBootstrapText},
       {"ddc_model", detail::kDdcModelText},
       {"ddc_distributions", detail::kDdcDistributionsText},
+      {"ddc_compile", detail::kDdcCompileText},
+      {"ddc_particle", detail::kDdcParticleText},
       {"ddc_filter", detail::kDdcFilterText}};
   for (const auto& [name, text] : modules) {
     if (!loadModuleText(name, text)) {

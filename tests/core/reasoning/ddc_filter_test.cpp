@@ -50,6 +50,73 @@ observation(x):t+1 ~ gaussian(X, 0.5) <- x:t+1 ~= X.
   const auto [mean3, variance3] = beliefOfX("walk");
   EXPECT_NEAR(mean3, mean, 0.03);
   EXPECT_NEAR(variance3, variance + 0.1, 0.03);
+  // The gaussian is kept unsampled (Kalman-updated), so the 5000 particles stay one.
+  EXPECT_EQ(test::bindingOf("ddc_filter:ddc_groups(walk, G)", "G"), "1");
+  fs::remove(path);
+}
+
+// A kept gaussian that a body reads as a value is sampled from its belief, once per particle:
+// the fact and the composed gaussian after it agree with the sample.
+TEST(DdcFilterClassTest, AKeptGaussianReadAsAValueIsSampledFromItsBelief) {
+  const std::string path = test::writeTempFile("sampled.pl", R"(x:t+1 ~ gaussian(0, 1) <- \+ x:t ~= _.
+x:t+1 ~ gaussian(X, 0.5) <- x:t ~= X.
+positive:t+1 ~ val(B) <- x:t ~= V, ( V > 1 -> B = yes ; B = no ).
+)");
+  DdcFilter filter(path, {4000, 7, 0.5});
+  filter.step({});
+  EXPECT_EQ(filter.distinctParticles(), 1u);  // nothing read x as a value yet
+  filter.step({});
+  // P(x_1 > 1) for x_1 ~ N(0, 1): 0.1587. Reading it split the particles.
+  double yes = 0.0;
+  for (const QueryAnswer& answer : filter.query("positive ~= yes")) {
+    yes += answer.probability;
+  }
+  EXPECT_NEAR(yes, 0.1587, 0.02);
+  EXPECT_GT(filter.distinctParticles(), 3000u);
+  // x_2 ~ N(x_1, 0.5) around each particle's sample: overall N(0, 1.5), and x_2 > x_1 - 1
+  // nearly always where x_1 > 1.
+  double mean = 0.0, square = 0.0;
+  for (const QueryAnswer& answer : filter.query("x ~= X")) {
+    const double x = std::stod(answer.instance.substr(answer.instance.find("=") + 1));
+    mean += answer.probability * x;
+    square += answer.probability * x * x;
+  }
+  EXPECT_NEAR(mean, 0.0, 0.06);
+  EXPECT_NEAR(square - mean * mean, 1.5, 0.1);
+  fs::remove(path);
+}
+
+// Blocks of particles stepped on several threads give the very same beliefs as one thread, and
+// equal particles are joined into one whatever stepped them.
+TEST(DdcFilterClassTest, TheThreadCountDoesNotChangeTheBeliefs) {
+  const std::string path = test::writeTempFile("threads.pl", R"(coin(a).
+coin(b).
+coin(c).
+side(C):t+1 ~ finite([0.5:heads, 0.5:tails]) <- coin(C), \+ side(C):t ~= _.
+side(C):t+1 ~ finite([0.9:S, 0.1:flipped]) <- side(C):t ~= S, S \== flipped.
+side(C):t+1 ~ val(flipped) <- side(C):t ~= flipped.
+drift:t+1 ~ gaussian(0, 1) <- \+ drift:t ~= _.
+drift:t+1 ~ gaussian(D1, 0.01) <- drift:t ~= D, D1 is D * 0.9.
+observation(seen(C)):t+1 ~ finite([0.8:S, 0.2:other]) <- side(C):t+1 ~= S.
+)");
+  const auto run = [&](std::size_t threads) {
+    DdcFilter filter(path, {600, 11, 0.5, threads});
+    std::vector<std::string> beliefs;
+    for (int step = 0; step < 4; ++step) {
+      filter.step({"observation(seen(a)) ~= heads", "observation(seen(b)) ~= tails"});
+      for (const std::string goal : {"side(C) ~= S", "drift ~= D"}) {
+        for (const QueryAnswer& answer : filter.query(goal)) {
+          beliefs.push_back(answer.instance + " " + std::to_string(answer.probability));
+        }
+      }
+      beliefs.push_back("distinct " + std::to_string(filter.distinctParticles()));
+    }
+    return beliefs;
+  };
+  const std::vector<std::string> one = run(1);
+  EXPECT_EQ(run(2), one);
+  EXPECT_EQ(run(3), one);
+  EXPECT_GT(one.size(), 100u);
   fs::remove(path);
 }
 
@@ -178,7 +245,7 @@ TEST(DdcFilterTest, AssocRangeMatchesGenAssoc) {
       "Patterns = [_, f(_), f(_, _), f(a, _), f(_, a), h(f(_), _), h(_, y), h(f(1), _), "
       "h(f(X), X), observation(pos(_)), observation(_), pos(_), q(_), g(_), f(1, _)], "
       "findall(P, ( member(P, Patterns), findall(P-V, gen_assoc(P, A, V), L1), "
-      "findall(P-V, ddc_filter:assoc_range(P, A, V), L2), L1 \\== L2 ), Bad), "
+      "findall(P-V, ddc_particle:assoc_range(P, A, V), L2), L1 \\== L2 ), Bad), "
       "length(Bad, N)";
   EXPECT_EQ(test::bindingOf(goal, "N"), "0");
 }
