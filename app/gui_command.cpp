@@ -121,8 +121,8 @@ QStringList shippedScenarioNames() {
 std::unique_ptr<QProcess> startWindowNode(const QCommandLineParser& parser, const QString& ns) {
   QStringList arguments = {"ros", "--namespace", ns, "--parent-pid",
                            QString::number(QCoreApplication::applicationPid())};
-  for (const char* option :
-       {"config", "matcher", "reasoning-model", "particles", "kinect2-base", "resolution"}) {
+  for (const char* option : {"config", "matcher", "reasoning-model", "particles", "threads",
+                             "kinect2-base", "resolution"}) {
     if (parser.isSet(option)) {
       arguments << QStringLiteral("--%1").arg(option) << parser.value(option);
     }

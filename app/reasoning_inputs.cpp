@@ -1,5 +1,8 @@
 #include "reasoning_inputs.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/ddc_reasoner.hpp>
 
@@ -13,13 +16,18 @@ void addReasoningOptions(QCommandLineParser& parser) {
                     "reasoning.model of the configuration (the shipped shell-game model).",
                     "FILE.pl"});
   parser.addOption({"particles", "Particles of the reasoner; default: reasoning.particles.", "N"});
+  parser.addOption({"threads",
+                    "Threads that step the reasoner's particles (0: one per core); default: "
+                    "reasoning.threads. The beliefs do not depend on it.",
+                    "N"});
 }
 
 std::shared_ptr<pipeline::Reasoner> reasonerFrom(const QCommandLineParser& parser,
                                                  const config::ReasoningParams& params) {
   if (parser.isSet("no-reasoning") || !params.enabled) {
-    if (parser.isSet("reasoning-model") || parser.isSet("particles")) {
-      throw InputError("--reasoning-model and --particles need the reasoner, which is off");
+    if (parser.isSet("reasoning-model") || parser.isSet("particles") || parser.isSet("threads")) {
+      throw InputError(
+          "--reasoning-model, --particles and --threads need the reasoner, which is off");
     }
     return nullptr;
   }
@@ -40,6 +48,17 @@ std::shared_ptr<pipeline::Reasoner> reasonerFrom(const QCommandLineParser& parse
     }
     reasoner.filter.particles = particles;
   }
+  std::size_t threads = params.threads;
+  if (parser.isSet("threads")) {
+    bool ok = false;
+    threads = parser.value("threads").toULongLong(&ok);
+    if (!ok) {
+      throw InputError("--threads: expected a whole number (0: one per core), got '" +
+                       parser.value("threads").toStdString() + "'");
+    }
+  }
+  reasoner.filter.threads =
+      threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   reasoner.filter.seed = params.seed;
   reasoner.filter.resample_below = params.resample_below;
   return std::make_shared<pipeline::DdcReasoner>(reasoner);

@@ -151,6 +151,10 @@ reasoning:
   # "default" (models/reasoning/shell-game.pl, compiled in) or the path of a DDC model file.
   model: default
   particles: 300
+  # Threads that step the particles: 0 is one per core. The beliefs are the same for every
+  # count; equal particles are stepped once (README "Reasoning"), so extra threads pay only
+  # when many particles differ.
+  threads: 0
   # Seeds the filter's sampling: the same seed, model and input give the same beliefs.
   seed: 1
   # Resample when the effective sample size falls under this fraction of the particles.

@@ -14,7 +14,9 @@ check "default run exits 0" [ $? -eq 0 ]
 check "default run plays the shell game" contains "$work/default.out" "input: builtin:shell-game"
 check "default matcher is the shipped SVM" contains "$work/default.out" "matcher: nu-SVM (nu 0.10, INTER kernel"
 check "default matcher names its model" contains "$work/default.out" "builtin:models/matcher/default.yml"
-check "default run reasons with the shipped model" contains "$work/default.out" "reasoner: DDC particle filter (300 particles, seed 1, builtin:models/reasoning/shell-game.pl)"
+check "default run reasons with the shipped model" contains "$work/default.out" "reasoner: DDC particle filter (300 particles, "
+check "default run's reasoner steps on one thread per core" contains "$work/default.out" "particles, $(nproc) thread"
+check "default run's reasoner has seed 1 and the shipped model" contains "$work/default.out" "seed 1, builtin:models/reasoning/shell-game.pl)"
 check "default run: the block believed in its cup and re-acquired" contains "$work/default.out" "right; re-acquired as block-1"
 # Three identical cups and a block, and nothing brought in: four anchors, no phantom cup.
 check "default run: one anchor per object" contains "$work/default.out" "4 anchors (4 acquire,"

@@ -128,7 +128,8 @@ check "model error at run time: exit 0" [ $? -eq 0 ]
 check "model error at run time: warning" contains "$work/err" "anchorlab: warning: reasoning disabled at"
 check "model error at run time: report says disabled" "$python" -c "
 import json,sys; r=json.load(open('$work/raises.json')); sys.exit(0 if r['reasoner'].startswith('disabled: ') and r['summary']['frames']==241 else 1)"
-for bad in "--particles 0" "--no-reasoning --particles 10" "--no-reasoning --query p(X)" "--query-at 2"; do
+for bad in "--particles 0" "--no-reasoning --particles 10" "--no-reasoning --query p(X)" "--query-at 2" \
+    "--threads two" "--threads -1" "--no-reasoning --threads 2"; do
   # shellcheck disable=SC2086
   "$anchorlab" run --scenario simple-occlusion $bad >"$work/out" 2>"$work/err"
   check "run $bad: exit 1" [ $? -eq 1 ]

@@ -1,6 +1,8 @@
-// DDC particle filter step time (issue 5) against particles (100, 1 000, 10 000) and tracked
-// objects (4, 10, 20), one core: every object a 3-D random walk observed with noise, half of
-// them observed each step. Target: 1 000 particles with 10 objects ≤ 33 ms a step (30 Hz).
+// DDC particle filter step time (issues 5 and 16) against particles (100, 1 000, 10 000) and
+// tracked objects (4, 10, 20): every object a 3-D random walk observed with noise, half of them
+// observed each step. Targets: 1 000 particles with 10 objects ≤ 15 ms a step on one core.
+// turningWalk: the same with a nonlinear motion, so that the particles stay distinct, on 1 and
+// 2 threads (wall time). distinct: how many particles differ after the last step.
 // shellGame: the shipped models/reasoning/shell-game.pl with the evidence the application sends
 // (4, 10, 20 anchors: half cups, always seen and sliding; the rest blocks, first seen next to a
 // cup, then every other block hidden under its cup).
@@ -51,6 +53,7 @@ void step(benchmark::State& state) {
   }
   state.counters["particles"] = static_cast<double>(particles);
   state.counters["objects"] = objects;
+  state.counters["distinct"] = static_cast<double>(filter.distinctParticles());
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   std::filesystem::remove(path);
@@ -59,6 +62,59 @@ void step(benchmark::State& state) {
 BENCHMARK(step)
     ->ArgsProduct({{100, 1000, 10000}, {4, 10, 20}})
     ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
+// A walk that turns about the origin (a nonlinear motion, so the next position cannot be kept as
+// one composed gaussian): every particle samples each step, and the particles stay distinct.
+// The cost of the filter per particle, and what threads gain.
+std::string turningModelFile(int objects) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("anchorlab_ddc_bench_turn_" + std::to_string(::getpid()) + "_" +
+                             std::to_string(objects) + ".pl"))
+                               .string();
+  std::ofstream out(path);
+  for (int i = 0; i < objects; ++i) {
+    out << "object(o" << i << ").\n";
+  }
+  out << "pos(O):t+1 ~ gaussian(Q, [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]) <- "
+         "object(O), pos(O):t ~= [X, Y, Z], "
+         "QX is X * cos(0.01) - Y * sin(0.01), QY is X * sin(0.01) + Y * cos(0.01), "
+         "Q = [QX, QY, Z].\n"
+         "pos(O):t+1 ~ gaussian([0, 0, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1]) <- "
+         "object(O), \\+ pos(O):t ~= _.\n"
+         "observation(pos(O)):t+1 ~ gaussian(P, [0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004]) <- "
+         "pos(O):t+1 ~= P.\n";
+  return path;
+}
+
+void turningWalk(benchmark::State& state) {
+  const auto particles = static_cast<std::size_t>(state.range(0));
+  const int objects = static_cast<int>(state.range(1));
+  const auto threads = static_cast<std::size_t>(state.range(2));
+  const std::string path = turningModelFile(objects);
+  DdcFilter filter(path, {particles, 1, 0.5, threads});
+  std::vector<std::string> evidence;
+  for (int i = 0; i < objects; i += 2) {
+    evidence.push_back("observation(pos(o" + std::to_string(i) + ")) ~= [0.1, 0.2, 0.0]");
+  }
+  filter.step(evidence);
+  filter.step(evidence);
+  for (auto _ : state) {
+    filter.step(evidence);
+  }
+  state.counters["particles"] = static_cast<double>(particles);
+  state.counters["objects"] = objects;
+  state.counters["threads"] = static_cast<double>(threads);
+  state.counters["distinct"] = static_cast<double>(filter.distinctParticles());
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  std::filesystem::remove(path);
+}
+
+BENCHMARK(turningWalk)
+    ->ArgsProduct({{300, 1000}, {4, 10}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->MinTime(0.5);
 
 std::string point(double x, double y, double z) {
@@ -109,6 +165,7 @@ void shellGame(benchmark::State& state) {
   }
   state.counters["particles"] = static_cast<double>(particles);
   state.counters["anchors"] = anchors;
+  state.counters["distinct"] = static_cast<double>(filter.distinctParticles());
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -140,6 +140,7 @@ void readReasoning(const Config& config, StageParams& params) {
   reader.read("enabled", params.reasoning.enabled);
   reader.read("model", params.reasoning.model);
   reader.read("particles", params.reasoning.particles);
+  reader.read("threads", params.reasoning.threads);
   reader.read("seed", params.reasoning.seed);
   reader.read("resample_below", params.reasoning.resample_below);
   std::string similarity = "particles";

@@ -22,6 +22,8 @@ struct ReasoningParams {
   /// "default" or a DDC model path.
   std::string model = "default";
   std::size_t particles = 300;
+  /// Threads that step the particles; 0: one per core. The beliefs do not depend on it.
+  std::size_t threads = 0;
   std::size_t seed = 1;
   double resample_below = 0.5;
 };

@@ -78,7 +78,9 @@ DdcReasoner::DdcReasoner(Params params)
     : params_(std::move(params)), filter_(params_.model, params_.filter) {}
 
 std::string DdcReasoner::description() const {
-  return "DDC particle filter (" + std::to_string(params_.filter.particles) + " particles, seed " +
+  return "DDC particle filter (" + std::to_string(params_.filter.particles) + " particles, " +
+         std::to_string(params_.filter.threads) + " thread" +
+         (params_.filter.threads == 1 ? "" : "s") + ", seed " +
          std::to_string(params_.filter.seed) + ", " + params_.model + ")";
 }
 

@@ -93,24 +93,22 @@ give_evidence([(observation(O) ~= V)|Rest], A0, A) :-
     put_assoc(observation(O), A0, V, A1),
     give_evidence(Rest, A1, A).
 
-% The groups cut into Threads blocks of consecutive groups, all but the first stepped on
-% threads of their own; the successors in the order of the groups. One thread when there are
-% few groups: starting a thread and copying its groups to it and back costs more than
-% stepping them.
+% The groups cut into Threads blocks of consecutive groups, all but the first stepped by worker
+% threads; the successors in the order of the groups. One thread when there are few groups:
+% handing groups to a worker and their successors back costs more than stepping them.
 step_blocks(Numbered, Step, Seed, T, Threads, Stepped) :-
     length(Numbered, G),
     (   Threads > 1, G >= 2 * Threads
     ->  Size is (G + Threads - 1) // Threads,
         blocks(Numbered, Size, [First|Others]),
-        message_queue_create(Queue),
         length(Others, K),
-        numlist(1, K, Ids),
-        maplist(block_thread(Step, Seed, T, Queue), Ids, Others, Threads0),
-        step_block(First, Step, Seed, T, FirstOut),
-        maplist(thread_join_ok, Threads0),
-        findall(Id-Out, ( member(Id, Ids), thread_get_message(Queue, block(Id, Out)) ), Outs),
-        message_queue_destroy(Queue),
-        pairs_values(Outs, OtherOuts),
+        workers(K, Workers),
+        message_queue_create(Replies),
+        call_cleanup(( numlist(1, K, Ids),
+                       maplist(send_block(Step, Seed, T, Replies), Workers, Ids, Others),
+                       step_block(First, Step, Seed, T, FirstOut),
+                       maplist(block_reply(Replies), Ids, OtherOuts) ),
+                     message_queue_destroy(Replies)),
         append([FirstOut|OtherOuts], Stepped)
     ;   step_block(Numbered, Step, Seed, T, Stepped)
     ).
@@ -123,25 +121,54 @@ blocks(List, Size, [Block|Blocks]) :-
     append(Block, Rest, List),
     blocks(Rest, Size, Blocks).
 
-block_thread(Step, Seed, T, Queue, Id, Block, Thread) :-
-    thread_create(( step_block(Block, Step, Seed, T, Out),
-                    thread_send_message(Queue, block(Id, Out)) ),
-                  Thread, []).
+% Worker threads are made once and kept: a new thread would grow its stacks again every step,
+% which cost more than the step.
+:- dynamic ddc_worker/1.
+workers(K, Workers) :-
+    findall(W, ddc_worker(W), Known),
+    length(Known, Have),
+    (   Have >= K
+    ->  true
+    ;   Missing is K - Have,
+        forall(between(1, Missing, _),
+               ( thread_create(worker_loop, Id, [detached(true)]), assertz(ddc_worker(Id)) ))
+    ),
+    findall(W, ddc_worker(W), All),
+    length(Workers, K),
+    append(Workers, _, All).
 
-% A model error raised on a block's thread is raised again here.
-thread_join_ok(Thread) :-
-    thread_join(Thread, Status),
-    (   Status == true -> true
-    ;   Status = exception(E) -> throw(E)
-    ;   throw(error(ddc_thread_failed(Status), _))
+worker_loop :-
+    thread_get_message(block(Replies, Id, Goal, Result)),
+    (   catch(Goal, E, true)
+    ->  ( var(E) -> Reply = done(Result) ; Reply = raised(E) )
+    ;   Reply = failed
+    ),
+    thread_send_message(Replies, reply(Id, Reply)),
+    worker_loop.
+
+send_block(Step, Seed, T, Replies, Worker, Id, Block) :-
+    thread_send_message(Worker,
+                        block(Replies, Id, step_block(Block, Step, Seed, T, Out), Out)).
+
+% A block's successors; a model error raised on the worker is raised again here.
+% (Replies come in any order: thread_get_message/2 waits for the one that unifies.)
+block_reply(Replies, Id, Out) :-
+    thread_get_message(Replies, reply(Id, Reply)),
+    (   Reply = done(Out0) -> Out = Out0
+    ;   Reply = raised(E) -> throw(E)
+    ;   throw(error(ddc_worker_failed(Id), _))
     ).
 
 step_block(Numbered, Step, Seed, T, Stepped) :-
     % Reads of the evidence with unbound arguments give the same answers in every particle:
     % found once a step and thread (ddc_particle's evidence_range/3).
     trie_new(EvCache),
-    foldl(step_group(Step, EvCache, Seed, T), Numbered, Stepped, []),
-    trie_destroy(EvCache).
+    foldl(step_group(Step, EvCache, Seed, T), Numbered, Stepped0, []),
+    trie_destroy(EvCache),
+    % Hashed here, on the block's thread, for join_equal/2.
+    maplist(hashed, Stepped0, Stepped).
+
+hashed(g(W, N, S), H-g(W, N, S)) :- term_hash(S, H).
 
 % The successors of group I, prepended to the difference list.
 step_group(Step, EvCache, Seed, T, I-g(W, N, S), Out, Tail) :-
@@ -164,19 +191,19 @@ step_copies(C, N, Step, EvCache, Seed, T, I, Wp, S, [g(W1, 1, S1)|More], Tail) :
     C1 is C + 1,
     step_copies(C1, N, Step, EvCache, Seed, T, I, Wp, S, More, Tail).
 
-% Groups with equal states joined, in the order of their first one: equal states are found by
-% their hash, then compared.
-join_equal([G], [G]) :- !.
-join_equal(Groups, Joined) :-
-    numbered(Groups, 0, Numbered),
-    maplist(hash_keyed, Numbered, Keyed),
+% Groups (Hash-Group) with equal states joined, in the order of their first one: equal states
+% are found by their hash, then compared.
+join_equal([_-G], [G]) :- !.
+join_equal(Hashed, Joined) :-
+    numbered_keyed(Hashed, 0, Keyed),
     keysort(Keyed, ByHash),
     group_pairs_by_key(ByHash, Buckets),
     foldl(join_bucket, Buckets, Merged, []),
     keysort(Merged, InOrder),
     pairs_values(InOrder, Joined).
 
-hash_keyed(I-g(W, N, S), H-(I-g(W, N, S))) :- term_hash(S, H).
+numbered_keyed([], _, []).
+numbered_keyed([H-G|Rest], I, [H-(I-G)|Out]) :- I1 is I + 1, numbered_keyed(Rest, I1, Out).
 
 join_bucket(_-Members, Out, Tail) :- join_members(Members, Out, Tail).
 
@@ -281,21 +308,30 @@ ddc_relations(Model, Subject, Answers) :-
 %   For each particle its weight, then for each random variable of Variables its current value
 %   as Arity numbers (a number, or a list of Arity numbers); nan for each number of a variable
 %   the particle does not define or holds no such value for. A group of equal particles gives
-%   one row, of the group's weight, unless one of the variables is a kept gaussian: then each
-%   of its particles gives a row with a sample of it. The coupling reads positions of tracked
-%   anchors this way, one call per frame.
+%   a row for each of its particles; a kept gaussian a sample in each row (from a stream of the
+%   step and group, apart from the filter's). The coupling reads positions of tracked anchors
+%   this way, one call per frame.
 ddc_particle_numbers(Model, Variables, Arity, Flat) :-
     nb_getval(Model, filter(Gs, T, Seed, _)),
     numbered(Gs, 0, Numbered),
     foldl(group_numbers(Variables, Arity, Seed, T), Numbered, Flat, []).
 
 group_numbers(Variables, Arity, Seed, T, I-g(W, N, S), Out, Tail) :-
+    Wp is W / N,
     (   member(X, Variables), get_assoc(X, S, '$g'(_, _))
-    ->  Wp is W / N,
-        ddc_stream([Seed, T, -3, I]),
+    ->  ddc_stream([Seed, T, -3, I]),
         copies_numbers(N, Wp, Variables, S, Arity, Out, Tail)
-    ;   Out = [W|Row],
-        variable_numbers(Variables, S, Arity, Row, Tail)
+    ;   variable_numbers(Variables, S, Arity, Row, []),
+        copies_row(N, [Wp|Row], Out, Tail)
+    ).
+
+% The one row of a group without kept gaussians, N times.
+copies_row(N, Row, Out, Tail) :-
+    (   N =:= 0
+    ->  Out = Tail
+    ;   append(Row, Mid, Out),
+        N1 is N - 1,
+        copies_row(N1, Row, Mid, Tail)
     ).
 
 copies_numbers(0, _, _, _, _, Tail, Tail) :- !.

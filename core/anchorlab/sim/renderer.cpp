@@ -21,10 +21,18 @@ struct PixelHit {
   bool hit = false;
 };
 
-// The room's hits for every pixel, for the room they were cast for.
+// What does not change from frame to frame for one camera and room: each pixel's room hit, its
+// unit view vector (towards the camera) and, for the room hit, the normal turned to face the
+// viewer and the cosine between them. The per-frame pass then computes these only where an
+// object may be.
 struct RoomCache {
   Room room;
   std::vector<PixelHit> hits;
+  std::vector<Eigen::Vector3d> views;
+  std::vector<Eigen::Vector3d> facing_normals;
+  std::vector<double> cos_views;
+  // (u - cx) / fx by column and (v - cy) / fy by row: the ray of pixel (u, v) is (x, y, 1).
+  std::vector<double> ray_x, ray_y;
 };
 
 namespace {
@@ -142,27 +150,48 @@ RenderedFrame Renderer::renderNoiseless(const Scene& scene) const {
   return renderImpl(scene, false, 0, 0);
 }
 
-const std::vector<PixelHit>& Renderer::roomHits(const Room& room) const {
+const RoomCache& Renderer::roomHits(const Room& room) const {
   // The room does not move, so its hits are cast once per camera and room, not per frame.
   if (room_cache_ && sameRoom(room_cache_->room, room)) {
-    return room_cache_->hits;
+    return *room_cache_;
   }
   const CameraIntrinsics& k = intrinsics_;
   const Eigen::Isometry3d camera_to_world = world_to_camera_.inverse();
   const RoomPlanes planes{camera_to_world.translation(), camera_to_world.linear(), &room};
   auto cache = std::make_unique<RoomCache>();
   cache->room = room;
-  cache->hits.resize(static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height));
+  const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
+  cache->hits.resize(pixels);
+  cache->views.resize(pixels);
+  cache->facing_normals.resize(pixels);
+  cache->cos_views.assign(pixels, 1.0);
+  for (int u = 0; u < k.width; ++u) {
+    cache->ray_x.push_back((u - k.cx) / k.fx);
+  }
+  for (int v = 0; v < k.height; ++v) {
+    cache->ray_y.push_back((v - k.cy) / k.fy);
+  }
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
-      const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-      hitRoom(planes, ray,
-              cache->hits[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
-                          static_cast<std::size_t>(u)]);
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
+                            static_cast<std::size_t>(u);
+      const Eigen::Vector3d ray(cache->ray_x[static_cast<std::size_t>(u)],
+                                cache->ray_y[static_cast<std::size_t>(v)], 1.0);
+      PixelHit& hit = cache->hits[i];
+      hitRoom(planes, ray, hit);
+      cache->views[i] = -ray.normalized();
+      Eigen::Vector3d normal = hit.normal_camera;
+      if (normal.dot(cache->views[i]) < 0.0) {
+        normal = -normal;
+      }
+      cache->facing_normals[i] = normal;
+      if (hit.hit) {
+        cache->cos_views[i] = normal.dot(cache->views[i]);
+      }
     }
   }
   room_cache_ = std::move(cache);
-  return room_cache_->hits;
+  return *room_cache_;
 }
 
 RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t seed,
@@ -186,7 +215,7 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
     prepared.albedo = object.color_rgb;
     boundingRectangle(k, world_to_camera_, object, prepared);
   }
-  const std::vector<PixelHit>& room_hits = roomHits(scene.room);
+  const RoomCache& room = roomHits(scene.room);
   const Eigen::Vector3d light_camera =
       (world_to_camera_.linear() * scene.light.direction).normalized();
 
@@ -207,17 +236,32 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
   const double soft_angle_rad = 0.7 * grazing_angle_rad;
   const double cos_grazing_soft = std::cos(soft_angle_rad);
 
+  std::vector<std::size_t> row_objects;  // the objects whose rectangle meets this row
   for (int v = 0; v < k.height; ++v) {
+    row_objects.clear();
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      if (v >= objects[i].v0 && v <= objects[i].v1) {
+        row_objects.push_back(i);
+      }
+    }
+    auto* instance_row = frame.instance.ptr<std::uint16_t>(v);
+    auto* exact_row = exact_depth.ptr<float>(v);
+    auto* bgr_row = frame.bgr.ptr<cv::Vec3b>(v);
+    auto* depth_row = frame.depth_mm.ptr<std::uint16_t>(v);
+    auto* points_row = frame.points.ptr<cv::Vec3f>(v);
+    const double ray_y = room.ray_y[static_cast<std::size_t>(v)];
     for (int u = 0; u < k.width; ++u) {
+      const std::size_t pixel = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
+                                static_cast<std::size_t>(u);
       // With z = 1 in the optical frame, the ray parameter t is the depth itself.
-      const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-      PixelHit best = room_hits[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
-                                static_cast<std::size_t>(u)];
-      for (std::size_t i = 0; i < objects.size(); ++i) {
+      const PixelHit* best = &room.hits[pixel];
+      PixelHit object_hit;
+      for (const std::size_t i : row_objects) {
         const PreparedObject& object = objects[i];
-        if (u < object.u0 || u > object.u1 || v < object.v0 || v > object.v1) {
+        if (u < object.u0 || u > object.u1) {
           continue;
         }
+        const Eigen::Vector3d ray(room.ray_x[static_cast<std::size_t>(u)], ray_y, 1.0);
         const Eigen::Vector3d d = object.world_to_object_rotation * ray;
         bool silhouette = false;
         for (const Solid& solid : object.solids) {
@@ -226,47 +270,54 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
             continue;
           }
           silhouette = true;
-          if (hit.t < best.depth) {
-            best.depth = hit.t;
-            best.normal_camera =
+          if (hit.t < best->depth) {
+            object_hit.depth = hit.t;
+            object_hit.normal_camera =
                 world_to_camera_.linear() * (object.object_to_world_rotation * hit.normal);
-            best.albedo = object.albedo;
-            best.instance = static_cast<std::uint16_t>(i + 1);
-            best.hit = true;
+            object_hit.albedo = object.albedo;
+            object_hit.instance = static_cast<std::uint16_t>(i + 1);
+            object_hit.hit = true;
+            best = &object_hit;
           }
         }
         silhouette_count[i] += silhouette ? 1 : 0;
       }
-      frame.instance.at<std::uint16_t>(v, u) = best.instance;
-      if (best.instance != kRoom) {
-        ++nearest_count[best.instance - 1u];
+      instance_row[u] = best->instance;
+      if (best->instance != kRoom) {
+        ++nearest_count[best->instance - 1u];
       }
-      exact_depth.at<float>(v, u) = best.hit ? static_cast<float>(best.depth) : 0.0f;
+      exact_row[u] = best->hit ? static_cast<float>(best->depth) : 0.0f;
 
       // Lambert shading; the light and the viewer see the front face of the surface.
       Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
       double cos_view = 1.0;
-      if (best.hit) {
-        const Eigen::Vector3d view = -ray.normalized();
-        Eigen::Vector3d normal = best.normal_camera;
-        if (normal.dot(view) < 0.0) {
-          normal = -normal;  // the inside of a cup seen through its open bottom
+      if (best->hit) {
+        Eigen::Vector3d normal;
+        if (best == &object_hit) {
+          const Eigen::Vector3d& view = room.views[pixel];
+          normal = best->normal_camera;
+          if (normal.dot(view) < 0.0) {
+            normal = -normal;  // the inside of a cup seen through its open bottom
+          }
+          cos_view = normal.dot(view);
+        } else {
+          normal = room.facing_normals[pixel];
+          cos_view = room.cos_views[pixel];
         }
-        cos_view = normal.dot(view);
         const double lambert = std::max(0.0, normal.dot(light_camera));
-        rgb = best.albedo * (scene.light.ambient + scene.light.diffuse * lambert);
+        rgb = best->albedo * (scene.light.ambient + scene.light.diffuse * lambert);
       }
-      cv::Vec3b& pixel = frame.bgr.at<cv::Vec3b>(v, u);
+      cv::Vec3b& colour = bgr_row[u];
       for (int c = 0; c < 3; ++c) {
         double value = 255.0 * rgb[2 - c];  // BGR
         if (noisy) {
           value += noise_.color_sigma * rng.gaussian();
         }
-        pixel[c] = toByte(value);
+        colour[c] = toByte(value);
       }
 
-      double depth = best.hit ? best.depth : 0.0;
-      if (noisy && best.hit) {
+      double depth = best->hit ? best->depth : 0.0;
+      if (noisy && best->hit) {
         // Losses rise with the angle through the soft zone rather than jumping to their
         // maximum: a flat i.i.d. 50 % loss leaves a surface at the percolation threshold,
         // shattered into specks no real ToF sensor shows.
@@ -282,8 +333,8 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
                    rng.gaussian();
         }
       }
-      frame.depth_mm.at<std::uint16_t>(v, u) = 0;
-      frame.points.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, static_cast<float>(depth));
+      depth_row[u] = 0;
+      points_row[u] = cv::Vec3f(0, 0, static_cast<float>(depth));
     }
   }
 
@@ -321,18 +372,20 @@ RenderedFrame Renderer::renderImpl(const Scene& scene, bool noisy, std::uint64_t
   // Depth in millimetres and organized points from the final depth of every pixel.
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int v = 0; v < k.height; ++v) {
+    auto* points_row = frame.points.ptr<cv::Vec3f>(v);
+    auto* depth_row = frame.depth_mm.ptr<std::uint16_t>(v);
+    const double ray_y = room.ray_y[static_cast<std::size_t>(v)];
     for (int u = 0; u < k.width; ++u) {
-      cv::Vec3f& point = frame.points.at<cv::Vec3f>(v, u);
+      cv::Vec3f& point = points_row[u];
       const double z = point[2];
       if (z <= 0.0) {
         point = cv::Vec3f(nan, nan, nan);
-        frame.depth_mm.at<std::uint16_t>(v, u) = 0;
+        depth_row[u] = 0;
         continue;
       }
-      point[0] = static_cast<float>((u - k.cx) / k.fx * z);
-      point[1] = static_cast<float>((v - k.cy) / k.fy * z);
-      frame.depth_mm.at<std::uint16_t>(v, u) =
-          static_cast<std::uint16_t>(std::min(65535.0, std::round(z * 1000.0)));
+      point[0] = static_cast<float>(room.ray_x[static_cast<std::size_t>(u)] * z);
+      point[1] = static_cast<float>(ray_y * z);
+      depth_row[u] = static_cast<std::uint16_t>(std::min(65535.0, std::round(z * 1000.0)));
     }
   }
 

@@ -54,7 +54,7 @@ class Renderer {
  private:
   RenderedFrame renderImpl(const Scene& scene, bool noisy, std::uint64_t seed,
                            std::uint64_t frame_index) const;
-  const std::vector<PixelHit>& roomHits(const Room& room) const;
+  const RoomCache& roomHits(const Room& room) const;
 
   CameraIntrinsics intrinsics_;
   Eigen::Isometry3d world_to_camera_;

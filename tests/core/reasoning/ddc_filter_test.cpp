@@ -58,7 +58,8 @@ observation(x):t+1 ~ gaussian(X, 0.5) <- x:t+1 ~= X.
 // A kept gaussian that a body reads as a value is sampled from its belief, once per particle:
 // the fact and the composed gaussian after it agree with the sample.
 TEST(DdcFilterClassTest, AKeptGaussianReadAsAValueIsSampledFromItsBelief) {
-  const std::string path = test::writeTempFile("sampled.pl", R"(x:t+1 ~ gaussian(0, 1) <- \+ x:t ~= _.
+  const std::string path =
+      test::writeTempFile("sampled.pl", R"(x:t+1 ~ gaussian(0, 1) <- \+ x:t ~= _.
 x:t+1 ~ gaussian(X, 0.5) <- x:t ~= X.
 positive:t+1 ~ val(B) <- x:t ~= V, ( V > 1 -> B = yes ; B = no ).
 )");
