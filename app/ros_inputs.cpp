@@ -112,6 +112,9 @@ void addRosOptions(QCommandLineParser& parser) {
 std::unique_ptr<sensing::FrameSource> rosFrames(const QCommandLineParser& parser) {
   auto source = std::make_unique<ros::RosTopicSource>(kinect2TopicsFrom(parser, "qhd"));
   source->setTimeout(rosTimeoutFrom(parser));
+  // Behind the camera, take the newest frame rather than a queue of older ones (the skipped
+  // frames are counted in the run's summary and the window's status bar).
+  source->setKeptFrames(1);
   return source;
 }
 

@@ -94,5 +94,40 @@ TEST(RosTopicSource, FramesFromRosbagPlayAndARestartedMaster) {
   std::filesystem::remove_all(dir);
 }
 
+// A consumer slower than the camera gets the newest frame, not a queue of old ones, and the
+// source counts what it skipped.
+TEST(RosTopicSource, ABehindConsumerGetsTheNewestFrameAndTheSkippedCount) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("anchorlab-ros-skip-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int port = test::useLoopbackMaster(dir);
+  auto frames = test::shellGameFrames(6);
+  exportBag(*frames, (dir / "six.bag").string(), BagExportParams{});
+  const std::string log = (dir / "ros.log").string();
+  const Kinect2Topics topics;
+  auto roscore = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"roscore", "-p", std::to_string(port)}, log);
+  RosTopicSource source(Kinect2Topics{});
+  source.setKeptFrames(1);
+  source.setTimeout(2.0);
+  ASSERT_TRUE(waitFor([&] { return source.subscriptions() == 1; }, 30)) << source.status();
+  auto player = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"rosbag", "play", "-q", "-k", "--wait-for-subscribers", "-r", "0.25",
+                               (dir / "six.bag").string(), "--topics", topics.points(),
+                               topics.color(), topics.depth(), topics.cameraInfo()},
+      log);
+  // Nothing is taken while the six frames come: five are dropped for the newer ones.
+  ASSERT_TRUE(waitFor([&] { return source.skippedFrames() == 5; }, 60)) << source.status();
+  sensing::RgbdFrame frame;
+  ASSERT_TRUE(source.next(frame));
+  EXPECT_EQ(source.skippedFrames(), 5u);
+  // Only the newest was kept: nothing is left to take.
+  EXPECT_FALSE(source.next(frame));
+  source.stop();
+  player.reset();
+  roscore.reset();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace anchorlab::ros

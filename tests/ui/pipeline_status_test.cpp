@@ -28,6 +28,10 @@ TEST(PipelineStatus, ListsEveryStageTimeInOrder) {
   snapshot.stage_ms = {{"render", 4.12}, {"organized", 21.0}, {"anchoring", 0.34}};
   EXPECT_EQ(PipelineStatus::stageTimesText(snapshot),
             QStringLiteral("render 4.1 · organized 21.0 · anchoring 0.3 ms"));
+  // A live source that fell behind says how many frames it skipped.
+  snapshot.skipped_frames = 12;
+  EXPECT_EQ(PipelineStatus::stageTimesText(snapshot),
+            QStringLiteral("render 4.1 · organized 21.0 · anchoring 0.3 ms · 12 skipped"));
 }
 
 }  // namespace

@@ -202,6 +202,7 @@ std::shared_ptr<const Snapshot> AnnotationSession::recommit(
   snapshot->truth_regions = snapshot_->truth_regions;
   snapshot->view = snapshot_->view;
   snapshot->stage_ms = snapshot_->stage_ms;
+  snapshot->skipped_frames = snapshot_->skipped_frames;
   for (const anchoring::AnchoringEvent& event : snapshot_->events) {
     if (event.action == anchoring::AnchoringAction::kTrack) {
       snapshot->events.push_back(event);

@@ -52,6 +52,7 @@ bool PerceivingSource::next(PerceptFrame& frame) {
         }
       }
     }
+    frame.skipped_frames = frames_->skippedFrames();
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
     frame.view.reset();

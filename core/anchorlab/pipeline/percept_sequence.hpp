@@ -34,6 +34,8 @@ struct PerceptFrame {
   /// The images, cloud and outlines of the frame, when the source was asked for them
   /// (PerceptSource::setFrameViews); null otherwise.
   std::shared_ptr<const FrameView> view;
+  /// Frames the live source skipped up to this one, being behind (FrameSource::skippedFrames).
+  std::size_t skipped_frames = 0;
   /// Milliseconds per stage of making the percepts (render, segmentation, …), in stage order.
   std::vector<std::pair<std::string, double>> stage_ms;
 };

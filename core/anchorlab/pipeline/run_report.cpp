@@ -52,6 +52,7 @@ RunReportBuilder::RunReportBuilder(const PerceptSource& source, TrackingMetrics:
 void RunReportBuilder::addFrame(const Snapshot& snapshot) {
   matcher_ = snapshot.matcher;
   reasoner_ = snapshot.reasoner;
+  summary_.skipped_frames = snapshot.skipped_frames;
   hidden_.addFrame(snapshot);
   if (!truth_ids_.empty()) {
     tracking_.addFrame(snapshot);
@@ -128,6 +129,7 @@ json RunReportBuilder::report() const {
                   {"not_reacquired_after_unseen", summary_.not_reacquired_after_unseen},
                   {"spurious_acquisitions", summary_.spurious_acquisitions},
                   {"tracks", summary_.tracks},
+                  {"skipped_frames", summary_.skipped_frames},
                   {"hidden", hiddenSpellsJson(hidden_.spells())}};
   if (!truth_ids_.empty()) {
     summary["tracking"] = trackingJson(tracking_.result(), tracking_.params());
@@ -164,6 +166,9 @@ std::string formatSummary(const RunSummary& summary) {
   }
   if (summary.tracks > 0) {
     text << "; " << summary.tracks << " tracking spells";
+  }
+  if (summary.skipped_frames > 0) {
+    text << "; " << summary.skipped_frames << " live frames skipped (behind the camera)";
   }
   if (summary.tracking) {
     text << "\n" << formatTracking(*summary.tracking);

@@ -37,6 +37,8 @@ struct RunSummary {
   std::size_t spurious_acquisitions = 0;
   /// Tracking spells started (the reasoner took over an anchor no longer observed).
   std::size_t tracks = 0;
+  /// Frames a live source skipped because the run was behind it (it takes the newest).
+  std::size_t skipped_frames = 0;
   /// With ground truth of containment: every spell of an object hidden in a cup or hand.
   std::vector<HiddenSpell> hidden_spells;
   /// With ground truth: the standard multi-object-tracking figures (CLEAR-MOT, IDF1).

@@ -77,6 +77,8 @@ struct Snapshot {
   /// Milliseconds per stage: the source's (render, segmentation, …), then "anchoring" and
   /// "reasoning".
   std::vector<std::pair<std::string, double>> stage_ms;
+  /// Frames the live source skipped up to this one (PerceptFrame::skipped_frames).
+  std::size_t skipped_frames = 0;
 };
 
 /// The snapshot of the system right after it processed `decision` from `percepts`.

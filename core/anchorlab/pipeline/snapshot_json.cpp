@@ -270,6 +270,7 @@ json liveSnapshotJson(const Snapshot& snapshot) {
   document["reasoner"] = snapshot.reasoner;
   document["warnings"] = snapshot.warnings;
   document["stage_ms"] = std::move(stages);
+  document["skipped_frames"] = snapshot.skipped_frames;
   document["view"] = snapshot.view ? viewJson(*snapshot.view) : json(nullptr);
   return document;
 }
@@ -299,6 +300,8 @@ Snapshot snapshotFromJson(const json& document, const std::string& source) {
       snapshot.stage_ms.emplace_back(stage.at("stage").get<std::string>(),
                                      stage.at("ms").get<double>());
     }
+    // Written since issue 16; older nodes leave it out.
+    snapshot.skipped_frames = document.value("skipped_frames", std::size_t{0});
     if (!document.at("view").is_null()) {
       snapshot.view = viewFrom(document.at("view"));
     }

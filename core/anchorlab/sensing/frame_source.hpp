@@ -30,6 +30,9 @@ class FrameSource {
   /// The warnings of the last next() (e.g. "frame_000012.pcd: truncated, skipped"), one line
   /// each; empty when there were none.
   virtual const std::vector<std::string>& warnings() const { return no_warnings_; }
+  /// Frames a live source skipped so far because they came faster than next() took them (it
+  /// hands out the newest and drops the older); 0 for recorded and simulated input.
+  virtual std::size_t skippedFrames() const { return 0; }
 
  private:
   std::vector<std::string> no_warnings_;

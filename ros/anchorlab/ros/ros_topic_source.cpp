@@ -47,6 +47,7 @@ struct RosTopicSource::Node {
   CameraPoses poses;
   std::size_t kept_frames = 2;
   std::size_t dropped = 0;
+  std::size_t dropped_total = 0;
   std::optional<std::chrono::steady_clock::time_point> last_drop_report;
 
   void keep(const std::optional<Kinect2Set>& done) {
@@ -62,6 +63,7 @@ struct RosTopicSource::Node {
     while (ready.size() > kept_frames) {
       ready.pop_front();
       ++dropped;
+      ++dropped_total;
     }
     // A consumer slower than the camera drops frames all the time: said once, then every 10 s
     // with the count, not once per frame.
@@ -194,6 +196,11 @@ void RosTopicSource::setKeptFrames(std::size_t count) {
 void RosTopicSource::dropPending() {
   const std::lock_guard<std::mutex> lock(node_->mutex);
   node_->ready.clear();
+}
+
+std::size_t RosTopicSource::skippedFrames() const {
+  const std::lock_guard<std::mutex> lock(node_->mutex);
+  return node_->dropped_total;
 }
 
 std::optional<::ros::Time> RosTopicSource::lastStamp() const {

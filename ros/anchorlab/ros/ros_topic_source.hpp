@@ -53,6 +53,8 @@ class RosTopicSource : public sensing::FrameSource {
   void setKeptFrames(std::size_t count);
   /// Forgets the frames received and not yet taken (while a monitor froze the node).
   void dropPending();
+  /// Frames dropped so far because newer ones came before next() took them; thread-safe.
+  std::size_t skippedFrames() const override;
   /// Stamp and frame id of the frame the last next() returned (the next() thread only).
   std::optional<::ros::Time> lastStamp() const;
   const std::string& lastFrameId() const;

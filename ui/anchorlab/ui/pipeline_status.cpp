@@ -29,7 +29,13 @@ QString PipelineStatus::stageTimesText(const pipeline::Snapshot& snapshot) {
   for (const auto& [stage, ms] : snapshot.stage_ms) {
     parts << QStringLiteral("%1 %2").arg(QString::fromStdString(stage)).arg(ms, 0, 'f', 1);
   }
-  return parts.join(QStringLiteral(" · ")) + QStringLiteral(" ms");
+  QString text = parts.join(QStringLiteral(" · ")) + QStringLiteral(" ms");
+  if (snapshot.skipped_frames > 0) {
+    // A live source behind the camera drops the older frames: say how many, so a low frame rate
+    // is not mistaken for a slow camera.
+    text += QStringLiteral(" · %1 skipped").arg(snapshot.skipped_frames);
+  }
+  return text;
 }
 
 }  // namespace anchorlab::ui

@@ -23,7 +23,8 @@ class PipelineStatus {
   void clear() { arrivals_.clear(); }
 
   /// "render 4.1 · organized 21.0 · anchoring 0.3 · reasoning 3.9 ms", each stage of
-  /// `snapshot.stage_ms` in milliseconds with one decimal; empty without stage times.
+  /// `snapshot.stage_ms` in milliseconds with one decimal, then " · N skipped" when a live
+  /// source skipped frames; empty without stage times.
   static QString stageTimesText(const pipeline::Snapshot& snapshot);
 
  private:
