@@ -121,6 +121,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/sequence_source.cpp
   anchorlab/pipeline/scenario_source.cpp
   anchorlab/pipeline/perceiving_source.cpp
+  anchorlab/pipeline/prefetching_frame_source.cpp
   anchorlab/pipeline/anchor_json.cpp
   anchorlab/pipeline/snapshot_json.cpp
   anchorlab/pipeline/annotation_protocol.cpp

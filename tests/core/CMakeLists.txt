@@ -22,6 +22,7 @@ add_executable(anchorlab_core_tests
   pipeline/tracking_metrics_test.cpp
   pipeline/min_cost_assignment_test.cpp
   pipeline/truth_region_test.cpp
+  pipeline/prefetching_frame_source_test.cpp
   pipeline/mot_export_test.cpp
   pipeline/matcher_choice_test.cpp
   pipeline/annotation_session_test.cpp

@@ -5,13 +5,27 @@
 #include <anchorlab/common/stopwatch.hpp>
 #include <anchorlab/perception/segmentation_quality.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
+#include <anchorlab/pipeline/prefetching_frame_source.hpp>
 
 namespace anchorlab::pipeline {
+namespace {
+
+// Recorded and simulated frames are read one ahead, so that reading or rendering frame t + 1
+// overlaps the perception, anchoring and reasoning of frame t. A live source is not: it has its
+// own thread and hands out the newest frame when asked.
+std::unique_ptr<sensing::FrameSource> readAhead(std::unique_ptr<sensing::FrameSource> frames) {
+  if (frames->kind() == "ros") {
+    return frames;
+  }
+  return std::make_unique<PrefetchingFrameSource>(std::move(frames));
+}
+
+}  // namespace
 
 PerceivingSource::PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
                                    std::shared_ptr<const perception::PerceptionPipeline> perception,
                                    WarningSink sink)
-    : frames_(std::move(frames)),
+    : frames_(readAhead(std::move(frames))),
       perception_(std::move(perception)),
       truth_ids_(frames_->truthIds()),
       sink_(std::move(sink)) {}
@@ -20,7 +34,9 @@ bool PerceivingSource::next(PerceptFrame& frame) {
   sensing::RgbdFrame rgbd;
   const auto start = std::chrono::steady_clock::now();
   const bool more = frames_->next(rgbd);
-  const double source_ms = msSince(start);
+  // Read ahead, the stage's cost is the reading thread's time, not the wait here.
+  const auto* ahead = dynamic_cast<const PrefetchingFrameSource*>(frames_.get());
+  const double source_ms = ahead != nullptr ? ahead->lastReadMs() : msSince(start);
   std::vector<std::string> warnings = frames_->warnings();
   if (more) {
     perception::PerceptionResult result;

@@ -14,6 +14,8 @@ namespace anchorlab::pipeline {
 
 /// Percepts by perception: every frame of an RGB-D source (the simulator, a recorded sequence,
 /// a bag) goes through the perception pipeline (segmentation, attributes, classification).
+/// Frames of recorded and simulated sources are read one ahead on a thread of their own
+/// (PrefetchingFrameSource), so the next frame is rendered while this one is perceived.
 class PerceivingSource : public PerceptSource {
  public:
   /// Receives each warning (a skipped file, a frame perception rejected) as it happens.
