@@ -4,6 +4,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <QCommandLineParser>
@@ -138,8 +139,12 @@ int evalReasoningCommand(const QStringList& arguments) {
     const std::shared_ptr<const anchoring::Matcher> matcher = pipeline::chooseMatcher(
         parser.isSet("matcher") ? parser.value("matcher").toStdString() : params.matcher_choice,
         params.rule_matcher);
-    // One pipeline for every input: loading the classifier once, not twice per input.
+    // One pipeline for every input with the reasoner and one for every input without, so that
+    // the two plays of an input run side by side (a classifier serves one thread at a time),
+    // each loading the classifier once.
     const std::shared_ptr<const perception::PerceptionPipeline> perception_pipeline =
+        perception_kind == "pcl" ? makePerception(params) : nullptr;
+    const std::shared_ptr<const perception::PerceptionPipeline> perception_alone =
         perception_kind == "pcl" ? makePerception(params) : nullptr;
     std::string description;
     json results = json::array();
@@ -161,10 +166,30 @@ int evalReasoningCommand(const QStringList& arguments) {
         throw InputError("the configuration turns the reasoner off (reasoning.enabled)");
       }
       description = reasoner->description();
-      const pipeline::RunSummary with = playScenario(input.scenario, input.seed, params, matcher,
-                                                     perception_pipeline, std::move(reasoner));
-      const pipeline::RunSummary without =
-          playScenario(input.scenario, input.seed, params, matcher, perception_pipeline, nullptr);
+      // Without the reasoner on a thread of its own, beside the play with it: each play is
+      // deterministic, so the figures are those of playing them one after the other.
+      pipeline::RunSummary without;
+      std::exception_ptr without_error;
+      std::thread play_alone([&] {
+        try {
+          without =
+              playScenario(input.scenario, input.seed, params, matcher, perception_alone, nullptr);
+        } catch (...) {
+          without_error = std::current_exception();
+        }
+      });
+      pipeline::RunSummary with;
+      try {
+        with = playScenario(input.scenario, input.seed, params, matcher, perception_pipeline,
+                            std::move(reasoner));
+      } catch (...) {
+        play_alone.join();
+        throw;
+      }
+      play_alone.join();
+      if (without_error) {
+        std::rethrow_exception(without_error);
+      }
       const json with_json = summaryJson(with);
       const json without_json = summaryJson(without);
       results.push_back({{"scenario", input.scenario.name},

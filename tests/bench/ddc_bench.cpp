@@ -92,7 +92,9 @@ void turningWalk(benchmark::State& state) {
   const int objects = static_cast<int>(state.range(1));
   const auto threads = static_cast<std::size_t>(state.range(2));
   const std::string path = turningModelFile(objects);
-  DdcFilter filter(path, {particles, 1, 0.5, threads});
+  // Resampled every step, so that every step has the same work: each particle is stepped on
+  // its own (each samples), then the copies of a particle are told apart again.
+  DdcFilter filter(path, {particles, 1, 1.0, threads});
   std::vector<std::string> evidence;
   for (int i = 0; i < objects; i += 2) {
     evidence.push_back("observation(pos(o" + std::to_string(i) + ")) ~= [0.1, 0.2, 0.0]");

@@ -1,6 +1,7 @@
 // End-to-end latency of `anchorlab ros`: from a kinect2_bridge frame's stamp to the node's
 // markers for it arriving back, with the node as a process of its own on a real roscore on a
-// free loopback port, fed qHD frames of the shell game at 15 Hz (kinect2_bridge's qHD rate).
+// free loopback port, fed qHD frames of the shell game at 15 Hz (kinect2_bridge's qHD rate) and
+// at 30 Hz (the Kinect2's own rate).
 // Prints the median and the 99th percentile per configuration, and the share of frames whose
 // markers came (the node keeps only the newest two frames when it falls behind).
 #include <algorithm>
@@ -22,8 +23,6 @@
 namespace anchorlab::ros {
 namespace {
 
-constexpr double kRateHz = 15.0;
-
 /// The master, the frames and the latencies seen, shared by the benchmarks of the process (ROS
 /// reads the master's address once per process).
 struct Rig {
@@ -40,7 +39,9 @@ struct Rig {
     spinner = std::make_unique<::ros::AsyncSpinner>(1);
     spinner->start();
     camera = std::make_unique<test::CameraPublisher>();
-    // Two seconds of the shell game at 15 Hz, played round and round.
+    // Two seconds of the shell game at 15 Hz, played forth and back (frame(i)): looped, the
+    // scene jumped back every two seconds, which a camera never shows, and every jump made new
+    // anchors and hid the old ones.
     sim::ScenarioFrameSource source(sim::resolveScenario("shell-game"), std::nullopt);
     sensing::RgbdFrame frame;
     for (int i = 0; source.next(frame) && frame.time_s < 2.0; ++i) {
@@ -53,6 +54,13 @@ struct Rig {
     spinner->stop();
     roscore.reset();
     std::filesystem::remove_all(dir);
+  }
+
+  /// The i-th frame sent: forth through the frames, then back, and so on.
+  const sensing::RgbdFrame& frame(std::size_t i) const {
+    const std::size_t n = frames.size();
+    const std::size_t k = n < 2 ? 0 : i % (2 * n - 2);
+    return frames[k < n ? k : 2 * n - 2 - k];
   }
 
   void listen(const std::string& ns) {
@@ -89,6 +97,7 @@ Rig& rig() {
 void BM_StampToMarkers(benchmark::State& state) {
   Rig& r = rig();
   const int particles = static_cast<int>(state.range(0));
+  const auto rate_hz = static_cast<double>(state.range(1));
   const std::string ns = "/bench_" + std::to_string(particles);
   std::vector<std::string> argv = {ANCHORLAB_BINARY, "ros", "--namespace", ns};
   if (particles == 0) {
@@ -106,9 +115,9 @@ void BM_StampToMarkers(benchmark::State& state) {
   // One second of warm-up: the first frames load models and fill caches.
   auto due = std::chrono::steady_clock::now();
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(1.0 / kRateHz));
-  for (std::size_t i = 0; i < static_cast<std::size_t>(kRateHz); ++i) {
-    r.camera->publish(r.frames[i % r.frames.size()], ::ros::Time::now());
+      std::chrono::duration<double>(1.0 / rate_hz));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(rate_hz); ++i) {
+    r.camera->publish(r.frame(i), ::ros::Time::now());
     std::this_thread::sleep_until(due += period);
   }
   std::this_thread::sleep_for(std::chrono::seconds(2));
@@ -119,7 +128,7 @@ void BM_StampToMarkers(benchmark::State& state) {
   std::size_t sent = 0;
   due = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    r.camera->publish(r.frames[sent % r.frames.size()], ::ros::Time::now());
+    r.camera->publish(r.frame(sent), ::ros::Time::now());
     ++sent;
     std::this_thread::sleep_until(due += period);
   }
@@ -150,12 +159,11 @@ void BM_StampToMarkers(benchmark::State& state) {
       static_cast<double>(latencies_ms.size()) / static_cast<double>(sent);
 }
 
-// 150 frames: ten seconds at 15 Hz per configuration.
+// 300 frames per configuration: 20 s at 15 Hz, 10 s at 30 Hz. Arguments: particles (0: no
+// reasoner), frames per second.
 BENCHMARK(BM_StampToMarkers)
-    ->Arg(0)
-    ->Arg(100)
-    ->Arg(300)
-    ->Iterations(150)
+    ->ArgsProduct({{0, 300}, {15, 30}})
+    ->Iterations(300)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
