@@ -57,6 +57,13 @@ observed_cov([1.0e-4, 0, 0, 0, 1.0e-4, 0, 0, 0, 1.0e-4]).     % 1 cm
 % well (models/README.md).
 still_cov([2.25e-6, 0, 0, 0, 2.25e-6, 0, 0, 0, 1.0e-6]).
 carried_cov([2.25e-6, 0, 0, 0, 2.25e-6, 0, 0, 0, 1.0e-6]).
+% A hidden anchor that follows what is seen of its holder: the seen position's noise plus the
+% drift. (The positions of seen objects were once sampled into every particle, and a held
+% anchor inherited that spread; it is now kept unsampled, so the spread is written here: under
+% a cup, the cup's 1 cm; in a hand, its offset from two seen positions of the hand and its own,
+% 1.7 cm.)
+held_cov([1.0225e-4, 0, 0, 0, 1.0225e-4, 0, 0, 0, 1.01e-4]).
+hand_held_cov([3.0225e-4, 0, 0, 0, 3.0225e-4, 0, 0, 0, 1.01e-4]).
 reappear_cov([2.5e-3, 0, 0, 0, 2.5e-3, 0, 0, 0, 2.5e-3]).     % 5 cm
 
 % Helpers over the attributes.

@@ -27,7 +27,7 @@ carry_offset(A):t+1 ~ val(D) <-
 carry_offset(A):t+1 ~ val(D) <- hidden(A):t+1, \+ vanished(A), carry_offset(A):t ~= D.
 pos(A):t+1 ~ gaussian(Q, Cov) <-
     hidden(A):t+1, carrier(A, H), carry_offset(A):t+1 ~= D, place_of(H, PH),
-    seen_at(A):t ~= [_, _, Z], offset_on_table(PH, D, Z, Q), carried_cov(Cov).
+    seen_at(A):t ~= [_, _, Z], offset_on_table(PH, D, Z, Q), hand_held_cov(Cov).
 hand_was(H, P) := ( seen_at(H):t ~= P0 -> P = P0 ; place_of(H, P) ).
 carrier(A, H) := occluder(A):t+1 ~= H, class_of(H, Class), carrier_class(Class).
 moved_while_hidden(A) := carrier(A, _).

@@ -14,7 +14,7 @@ under(A, C):t+1 <- container(A):t+1 ~= C.
 % On the table under the container, wherever the container goes.
 pos(A):t+1 ~ gaussian([X, Y, Z], Cov) <-
     hidden(A):t+1, container(A):t+1 ~= C, place_of(C, [X, Y, _]), seen_at(A):t ~= [_, _, Z],
-    carried_cov(Cov).
+    held_cov(Cov).
 moved_while_hidden(A) := contained(A).
 
 % Observation model: the container lifted clear of the object and the object still unseen.
