@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <ros/init.h>
+#include <ros/master.h>
+
 #include <anchorlab/ros/bag_export.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 
@@ -100,7 +103,17 @@ TEST(RosTopicSource, ABehindConsumerGetsTheNewestFrameAndTheSkippedCount) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("anchorlab-ros-skip-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const int port = test::useLoopbackMaster(dir);
+  // roscpp reads the master's address once per process: after the test above, its master's
+  // port is the one to serve again.
+  int port = 0;
+  if (::ros::isInitialized()) {
+    const std::string uri = ::ros::master::getURI();
+    port = std::stoi(uri.substr(uri.rfind(':') + 1));
+    ::setenv("ROS_HOME", dir.c_str(), 1);
+    ::setenv("ROS_LOG_DIR", dir.c_str(), 1);
+  } else {
+    port = test::useLoopbackMaster(dir);
+  }
   auto frames = test::shellGameFrames(6);
   exportBag(*frames, (dir / "six.bag").string(), BagExportParams{});
   const std::string log = (dir / "ros.log").string();
