@@ -20,18 +20,29 @@ namespace {
 
 using anchorlab::reasoning::DdcFilter;
 
-std::string modelFile(int objects) {
+// The walk's motion: the next position a gaussian around the last (kept unsampled), or around
+// the last turned about the origin (a nonlinear motion, so each particle samples its position).
+const char* const kStraightMotion =
+    "pos(O):t+1 ~ gaussian(P, [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]) <- "
+    "object(O), pos(O):t ~= P.\n";
+const char* const kTurningMotion =
+    "pos(O):t+1 ~ gaussian(Q, [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]) <- "
+    "object(O), pos(O):t ~= [X, Y, Z], "
+    "QX is X * cos(0.01) - Y * sin(0.01), QY is X * sin(0.01) + Y * cos(0.01), "
+    "Q = [QX, QY, Z].\n";
+
+// A random-walk model of `objects` objects with `motion`, half of them observed with noise.
+std::string modelFile(int objects, const char* motion, const std::string& tag) {
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("anchorlab_ddc_bench_" + std::to_string(::getpid()) + "_" +
+                            ("anchorlab_ddc_bench_" + tag + std::to_string(::getpid()) + "_" +
                              std::to_string(objects) + ".pl"))
                                .string();
   std::ofstream out(path);
   for (int i = 0; i < objects; ++i) {
     out << "object(o" << i << ").\n";
   }
-  out << "pos(O):t+1 ~ gaussian(P, [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]) <- "
-         "object(O), pos(O):t ~= P.\n"
-         "pos(O):t+1 ~ gaussian([0, 0, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1]) <- "
+  out << motion
+      << "pos(O):t+1 ~ gaussian([0, 0, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1]) <- "
          "object(O), \\+ pos(O):t ~= _.\n"
          "observation(pos(O)):t+1 ~ gaussian(P, [0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004]) <- "
          "pos(O):t+1 ~= P.\n";
@@ -41,7 +52,7 @@ std::string modelFile(int objects) {
 void step(benchmark::State& state) {
   const auto particles = static_cast<std::size_t>(state.range(0));
   const int objects = static_cast<int>(state.range(1));
-  const std::string path = modelFile(objects);
+  const std::string path = modelFile(objects, kStraightMotion, "");
   DdcFilter filter(path, {particles, 1, 0.5});
   std::vector<std::string> evidence;
   for (int i = 0; i < objects; i += 2) {
@@ -64,34 +75,14 @@ BENCHMARK(step)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
 
-// A walk that turns about the origin (a nonlinear motion, so the next position cannot be kept as
-// one composed gaussian): every particle samples each step, and the particles stay distinct.
-// The cost of the filter per particle, and what threads gain.
-std::string turningModelFile(int objects) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("anchorlab_ddc_bench_turn_" + std::to_string(::getpid()) + "_" +
-                             std::to_string(objects) + ".pl"))
-                               .string();
-  std::ofstream out(path);
-  for (int i = 0; i < objects; ++i) {
-    out << "object(o" << i << ").\n";
-  }
-  out << "pos(O):t+1 ~ gaussian(Q, [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]) <- "
-         "object(O), pos(O):t ~= [X, Y, Z], "
-         "QX is X * cos(0.01) - Y * sin(0.01), QY is X * sin(0.01) + Y * cos(0.01), "
-         "Q = [QX, QY, Z].\n"
-         "pos(O):t+1 ~ gaussian([0, 0, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1]) <- "
-         "object(O), \\+ pos(O):t ~= _.\n"
-         "observation(pos(O)):t+1 ~ gaussian(P, [0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004]) <- "
-         "pos(O):t+1 ~= P.\n";
-  return path;
-}
+// turningWalk: every particle samples each step, and the particles stay distinct: the cost of
+// the filter per particle, and what threads gain.
 
 void turningWalk(benchmark::State& state) {
   const auto particles = static_cast<std::size_t>(state.range(0));
   const int objects = static_cast<int>(state.range(1));
   const auto threads = static_cast<std::size_t>(state.range(2));
-  const std::string path = turningModelFile(objects);
+  const std::string path = modelFile(objects, kTurningMotion, "turn_");
   // Resampled every step, so that every step has the same work: each particle is stepped on
   // its own (each samples), then the copies of a particle are told apart again.
   DdcFilter filter(path, {particles, 1, 1.0, threads});
