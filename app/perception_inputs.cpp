@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <anchorlab/classification/classifier_choice.hpp>
+#include <anchorlab/cloud/organized_plane_finder.hpp>
 #include <anchorlab/cloud/organized_segmenter.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 
@@ -20,9 +21,13 @@ std::shared_ptr<const perception::PerceptionPipeline> makePerception(
   // The sink prints the setup's warnings (a model that did not load) and the fallback's.
   classification::ClassifierSetup classifier =
       classification::setupClassifier(params.classifier, printWarning);
+  perception::WorkspaceFinding workspace;
+  workspace.finder = std::make_shared<const cloud::OrganizedPlaneFinder>(params.segmentation);
+  workspace.params = params.segmentation.support;
+  workspace.box_frame = params.segmentation.workspace.frame;
   return std::make_shared<const perception::PerceptionPipeline>(
       std::make_shared<const cloud::OrganizedSegmenter>(params.segmentation),
-      params.oracle.attributes, std::move(classifier.classifier));
+      params.oracle.attributes, std::move(classifier.classifier), std::move(workspace));
 }
 
 std::unique_ptr<pipeline::PerceptSource> perceivingSource(

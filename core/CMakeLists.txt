@@ -141,6 +141,9 @@ add_library(anchorlab_core STATIC
   anchorlab/perception/attribute_extractor.cpp
   anchorlab/perception/segmentation_quality.cpp
   anchorlab/perception/perception_pipeline.cpp
+  anchorlab/perception/segmenter.cpp
+  anchorlab/perception/support_surface.cpp
+  anchorlab/perception/workspace_tracker.cpp
   anchorlab/sim/scenario.cpp
   anchorlab/sim/scenario_actions.cpp
   anchorlab/sim/scenario_timeline.cpp
@@ -171,6 +174,7 @@ add_library(anchorlab_cloud STATIC
   anchorlab/cloud/pcd_sequence_source.cpp
   anchorlab/cloud/segment_support.cpp
   anchorlab/cloud/organized_segmenter.cpp
+  anchorlab/cloud/organized_plane_finder.cpp
   anchorlab/cloud/naive_segmenter.cpp)
 target_link_libraries(anchorlab_cloud PUBLIC anchorlab_core anchorlab_pcl PRIVATE anchorlab_warnings)
 

@@ -91,6 +91,44 @@ perception:
       frame: world
       min_m: [-0.65, -0.45, -0.02]
       max_m: [0.65, 0.45, 0.8]
+    # The workspace found from the data (README "The workspace"): the largest roughly
+    # horizontal plane within reach is the support; only points in the prism above it (its
+    # inliers' convex hull grown by hull_margin_m, between min_height_m and max_height_m)
+    # become objects. A frame without a camera pose gets the support's frame as its pose
+    # (target frame "table": the support at z = 0, z up); a pose from /tf_static or
+    # camera.yaml wins. With no such plane, only max_distance_m bounds the objects.
+    support:
+      # auto: on frames the workspace box above does not apply to; always: on every frame,
+      # inside the box too; never: the box alone.
+      mode: auto
+      # Degrees a support's normal may tilt from up: the target frame's z with a pose...
+      max_tilt_deg: 15.0
+      # ...the camera's up (-y of the optical frame) without one, so a camera pitched down
+      # by up to this much still finds its table.
+      max_camera_pitch_deg: 60.0
+      # The support's inliers span at least this area (m^2): a table, not a box's face.
+      min_area_m2: 0.1
+      # Nothing farther from the camera becomes an object (m): a Kinect's depth noise grows
+      # with the square of the distance, and the room beyond a tabletop is not the workspace.
+      max_distance_m: 1.5
+      # Objects lie between these heights above the support (m); lower is the support.
+      min_height_m: 0.015
+      max_height_m: 0.6
+      # The hull grows by this margin (m), so an object on the table's edge stays whole.
+      hull_margin_m: 0.05
+      # Seconds of stream time between re-estimates (every second while no plane is found).
+      reestimate_s: 5.0
+      # A re-estimate differing by more than this angle (degrees) or offset (m) is a moved
+      # camera; after moved_confirmations such in a row the support is replaced. Smaller
+      # differences keep it exactly, so positions do not jitter.
+      moved_angle_deg: 3.0
+      moved_offset_m: 0.02
+      moved_confirmations: 2
+      # The plane search runs on every n-th pixel and row (0: about 34 000 pixels) and joins
+      # neighbouring normals within this angle (degrees; looser than per-frame planes, as a
+      # support may be far and noisy).
+      decimation: 0
+      angular_threshold_deg: 4.0
   # The class of a segment (pclass, φclass) from its image patch, mask and attributes.
   classifier:
     # default (the feature classifier shipped as models/classifier/default.yml), none,

@@ -77,9 +77,20 @@ sys.exit(0 if ok else 1)"
 mkdir -p "$work/real" && cp "$source_dir/tests/data/pcl/milk_cartoon_all_small_clorox.pcd" "$work/real/"
 "$anchorlab" run --sequence "$work/real" --report "$work/real.json" >"$work/real.out" 2>&1
 check "real Kinect frame plays" [ $? -eq 0 ]
-check "real Kinect frame: the three standing objects become anchors" "$python" -c "
+check "real Kinect frame: the three standing objects become anchors, nothing else" "$python" -c "
 import json,sys; r=json.load(open('$work/real.json'))
-sys.exit(0 if r['summary']['anchors']>=3 else 1)"
+sys.exit(0 if r['summary']['anchors']==3 else 1)"
+check "real Kinect frame report matches its schema" validate run-report.schema.json "$work/real.json"
+check "real Kinect frame: the floor is the workspace's support, in the report" "$python" -c "
+import json,sys; w=json.load(open('$work/real.json'))['workspace']
+sys.exit(0 if w and len(w['base'])>=3 and abs(w['camera_height_m']-0.46)<0.03 else 1)"
+check "real Kinect frame: the summary names the workspace" contains "$work/real.out" "workspace: support plane 0.46 m below the camera"
+# A farther bound from the configuration, and the search switched off (the frame as before).
+printf 'perception:\n  segmentation:\n    support: {mode: never}\n' >"$work/never.yaml"
+"$anchorlab" run --sequence "$work/real" --config "$work/never.yaml" --report "$work/never.json" >"$work/never.out" 2>&1
+check "support mode never: the chair wheels behind are anchored again" "$python" -c "
+import json,sys; r=json.load(open('$work/never.json'))
+sys.exit(0 if r['summary']['anchors']>3 and r['workspace'] is None else 1)"
 # eval-perception: quality against the truth, both pipelines, JSON figures.
 "$anchorlab" eval-perception --scenario simple-occlusion --every 40 --json "$work/eval.json" >"$work/eval.out" 2>&1
 check "eval-perception exits 0" [ $? -eq 0 ]

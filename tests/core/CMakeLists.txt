@@ -62,7 +62,8 @@ add_executable(anchorlab_cloud_tests
   cloud/pcd_sequence_source_test.cpp
   cloud/pcd_sequence_kill_test.cpp
   cloud/organized_segmenter_test.cpp
-  cloud/perception_pipeline_test.cpp)
+  cloud/perception_pipeline_test.cpp
+  cloud/workspace_test.cpp)
 target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest_main anchorlab_warnings)
 # The real Kinect frame is read from tests/data (a copy of the project's shared data).
 target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -25,10 +25,19 @@ class OrganizedSegmenter : public perception::Segmenter {
   explicit OrganizedSegmenter(Params params);
 
   perception::SegmentationResult segment(const sensing::RgbdFrame& frame) const override;
+  /// With a support plane, no normals or planes per frame: the points inside the support's
+  /// prism (above the table, within its hull and reach) are clustered directly. Without one
+  /// (the distance bound alone), the full segmentation, keeping only points within reach.
+  perception::SegmentationResult segmentWithin(
+      const sensing::RgbdFrame& frame, const perception::SupportSurface& support) const override;
   std::string name() const override { return "organized"; }
   const Params& params() const { return params_; }
 
  private:
+  perception::SegmentationResult run(const sensing::RgbdFrame& frame,
+                                     const perception::SupportSurface* support) const;
+  perception::SegmentationResult segmentAboveSupport(
+      const sensing::RgbdFrame& frame, const perception::SupportSurface& support) const;
   // Per pixel of `cloud`: inlier of a plane? Fills the plane models.
   std::vector<bool> findPlanes(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
                                const pcl::PointCloud<pcl::Normal>::Ptr& normals, double count_scale,
@@ -44,9 +53,17 @@ class OrganizedSegmenter : public perception::Segmenter {
                                                      const cv::Rect& window,
                                                      const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                      const std::vector<bool>& on_plane,
-                                                     std::size_t min_points) const;
+                                                     std::size_t min_points,
+                                                     const perception::SupportSurface* support) const;
+  // Connected components of the finite points of `candidates` (the window's organized cloud),
+  // fragments joined, as segments of the frame.
+  std::vector<perception::Segment> components(const sensing::RgbdFrame& frame,
+                                              const cv::Rect& window,
+                                              const pcl::PointCloud<pcl::PointXYZ>::Ptr& candidates,
+                                              std::size_t min_points, bool join_enclosed) const;
   void joinFragments(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                     std::vector<std::vector<int>>& clusters, std::size_t max_fragment) const;
+                     std::vector<std::vector<int>>& clusters, std::size_t max_fragment,
+                     bool join_enclosed) const;
 
   Params params_;
 };

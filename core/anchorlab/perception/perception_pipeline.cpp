@@ -19,13 +19,44 @@ double PerceptionResult::totalMs() const {
 
 PerceptionPipeline::PerceptionPipeline(std::shared_ptr<const Segmenter> segmenter,
                                        AttributeExtractor::Params attributes,
-                                       std::shared_ptr<const classification::Classifier> classifier)
+                                       std::shared_ptr<const classification::Classifier> classifier,
+                                       WorkspaceFinding workspace)
     : segmenter_(std::move(segmenter)),
       extractor_(attributes),
-      classifier_(std::move(classifier)) {}
+      classifier_(std::move(classifier)),
+      workspace_(std::move(workspace)) {}
+
+bool PerceptionPipeline::findsWorkspace(const sensing::RgbdFrame& frame) const {
+  const std::string& mode = workspace_.params.mode;
+  return workspace_.finder && mode != "never" &&
+         (mode == "always" || frame.target_frame != workspace_.box_frame);
+}
+
+PerceptionResult PerceptionPipeline::perceive(sensing::RgbdFrame& frame,
+                                              WorkspaceTracker* tracker) const {
+  if (tracker == nullptr || !findsWorkspace(frame)) {
+    return perceive(frame);
+  }
+  const Clock::time_point start = Clock::now();
+  std::shared_ptr<const SupportSurface> support =
+      std::make_shared<const SupportSurface>(tracker->update(frame, *workspace_.finder));
+  const double workspace_ms = msSince(start);
+  if (!hasCameraPose(frame) && support->hasPlane()) {
+    frame.camera_to_target = support->optical_to_support;
+    frame.target_frame = "table";
+  }
+  PerceptionResult result = perceiveSegmentation(frame, segmenter_->segmentWithin(frame, *support));
+  result.stage_ms.insert(result.stage_ms.begin(), {"workspace", workspace_ms});
+  result.support = std::move(support);
+  return result;
+}
 
 PerceptionResult PerceptionPipeline::perceive(const sensing::RgbdFrame& frame) const {
-  SegmentationResult segmentation = segmenter_->segment(frame);
+  return perceiveSegmentation(frame, segmenter_->segment(frame));
+}
+
+PerceptionResult PerceptionPipeline::perceiveSegmentation(const sensing::RgbdFrame& frame,
+                                                          SegmentationResult segmentation) const {
   PerceptionResult result;
   result.stage_ms = std::move(segmentation.stage_ms);
   result.plane_inliers = std::move(segmentation.plane_inliers);

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <anchorlab/perception/support_surface.hpp>
+
 namespace anchorlab::perception {
 
 /// A box in the target frame outside which nothing becomes a segment (the table and what is
@@ -54,6 +56,8 @@ struct SegmentationParams {
   /// Scale the two counts by width × height / (960 × 540).
   bool scale_counts = true;
   Workspace workspace;
+  /// The workspace found from the data: the support plane's prism (README "The workspace").
+  SupportParams support;
 };
 
 }  // namespace anchorlab::perception

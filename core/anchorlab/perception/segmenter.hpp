@@ -5,6 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <anchorlab/perception/support_surface.hpp>
 #include <anchorlab/sensing/rgbd_frame.hpp>
 
 namespace anchorlab::perception {
@@ -38,6 +39,11 @@ class Segmenter {
   /// Segments `frame` (bgr and points of one size). Throws InputError when the frame's images
   /// disagree in size or type; a frame with nothing to find gives no segments and a warning.
   virtual SegmentationResult segment(const sensing::RgbdFrame& frame) const = 0;
+  /// Segments `frame` inside the prism of a support found from the data (README "The
+  /// workspace"): only points `support` contains become segments. The default segments the
+  /// whole frame and keeps the segments with most of their points inside.
+  virtual SegmentationResult segmentWithin(const sensing::RgbdFrame& frame,
+                                           const SupportSurface& support) const;
   /// Short name for reports and benchmarks, e.g. "organized".
   virtual std::string name() const = 0;
 };

@@ -203,6 +203,7 @@ std::shared_ptr<const Snapshot> AnnotationSession::recommit(
   snapshot->view = snapshot_->view;
   snapshot->stage_ms = snapshot_->stage_ms;
   snapshot->skipped_frames = snapshot_->skipped_frames;
+  snapshot->workspace = snapshot_->workspace;
   for (const anchoring::AnchoringEvent& event : snapshot_->events) {
     if (event.action == anchoring::AnchoringAction::kTrack) {
       snapshot->events.push_back(event);

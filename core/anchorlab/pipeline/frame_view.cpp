@@ -8,6 +8,25 @@
 
 namespace anchorlab::pipeline {
 
+WorkspacePrism makeWorkspacePrism(const perception::SupportSurface& support,
+                                  const Eigen::Isometry3d& camera_to_target) {
+  WorkspacePrism prism;
+  prism.max_distance_m = support.max_distance_m;
+  prism.area_m2 = support.area_m2;
+  prism.estimated_at_s = support.estimated_at_s;
+  prism.description = perception::describeSupport(support);
+  if (!support.hasPlane()) {
+    return prism;
+  }
+  const Eigen::Isometry3d to_target = camera_to_target * support.supportToOptical();
+  prism.camera_height_m = support.cameraHeight();
+  for (const Eigen::Vector2d& corner : support.hull) {
+    prism.base.push_back(to_target * Eigen::Vector3d(corner.x(), corner.y(), support.min_height_m));
+    prism.top.push_back(to_target * Eigen::Vector3d(corner.x(), corner.y(), support.max_height_m));
+  }
+  return prism;
+}
+
 FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
   FrameView view;
   view.intrinsics = frame.intrinsics;

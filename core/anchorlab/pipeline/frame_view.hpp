@@ -2,11 +2,13 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include <anchorlab/perception/support_surface.hpp>
 #include <anchorlab/sensing/camera_intrinsics.hpp>
 
 #include <Eigen/Core>
@@ -27,6 +29,31 @@ struct PerceptOutline {
   /// Bounding box of the mask, pixels.
   cv::Rect box;
 };
+
+/// The workspace found from the data (perception::SupportSurface) as views and the report
+/// show it: its prism in the target frame.
+struct WorkspacePrism {
+  /// The prism's base (on the support, min_height_m up) and top (max_height_m up), target
+  /// frame, metres, corner i of one above corner i of the other; empty when no support plane
+  /// was found and only the distance bound holds.
+  std::vector<Eigen::Vector3d> base;
+  std::vector<Eigen::Vector3d> top;
+  /// Nothing farther from the camera becomes an object, metres.
+  double max_distance_m = 0.0;
+  /// Area of the support's inliers within reach (convex hull), m².
+  double area_m2 = 0.0;
+  /// The camera's height above the support, metres (0 without a plane).
+  double camera_height_m = 0.0;
+  /// Stream time of the estimate, seconds.
+  double estimated_at_s = 0.0;
+  /// perception::describeSupport's line.
+  std::string description;
+};
+
+/// The prism of `support` in the target frame of a frame whose optical frame → target frame is
+/// `camera_to_target`.
+WorkspacePrism makeWorkspacePrism(const perception::SupportSurface& support,
+                                  const Eigen::Isometry3d& camera_to_target);
 
 /// What views show of one frame besides the anchors: the images, a decimated coloured cloud in
 /// the target frame, the segment outlines and, where the source knows it, the table. Immutable
@@ -54,6 +81,9 @@ struct FrameView {
   /// Corners of the table top in the target frame's x–y plane, metres, counter-clockwise;
   /// empty when the source does not know the table.
   std::vector<Eigen::Vector2d> table_xy;
+  /// The workspace found from the data; null when the frame was not searched (the configured
+  /// box applied).
+  std::shared_ptr<const WorkspacePrism> workspace;
 };
 
 /// A view of `frame`'s images and cloud (every `cloud_step`-th point, ≥ 1), without outlines.

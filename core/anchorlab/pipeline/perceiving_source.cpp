@@ -28,7 +28,8 @@ PerceivingSource::PerceivingSource(std::unique_ptr<sensing::FrameSource> frames,
     : frames_(readAhead(std::move(frames))),
       perception_(std::move(perception)),
       truth_ids_(frames_->truthIds()),
-      sink_(std::move(sink)) {}
+      sink_(std::move(sink)),
+      workspace_(perception_->workspaceFinding().params) {}
 
 bool PerceivingSource::next(PerceptFrame& frame) {
   sensing::RgbdFrame rgbd;
@@ -41,7 +42,7 @@ bool PerceivingSource::next(PerceptFrame& frame) {
   if (more) {
     perception::PerceptionResult result;
     try {
-      result = perception_->perceive(rgbd);
+      result = perception_->perceive(rgbd, &workspace_);
     } catch (const InputError& e) {
       char time[32];
       std::snprintf(time, sizeof time, "%.3f", rgbd.time_s);
@@ -69,11 +70,17 @@ bool PerceivingSource::next(PerceptFrame& frame) {
       }
     }
     frame.skipped_frames = frames_->skippedFrames();
+    frame.workspace.reset();
+    if (result.support) {
+      frame.workspace = std::make_shared<const WorkspacePrism>(
+          makeWorkspacePrism(*result.support, rgbd.camera_to_target));
+    }
     frame.stage_ms = {{frames_->kind() == "scenario" ? "render" : "read", source_ms}};
     frame.stage_ms.insert(frame.stage_ms.end(), result.stage_ms.begin(), result.stage_ms.end());
     frame.view.reset();
     if (frame_views_) {
       auto view = std::make_shared<FrameView>(makeFrameView(rgbd));
+      view->workspace = frame.workspace;
       for (std::size_t i = 0; i < result.percepts.size(); ++i) {
         addOutline(*view, result.percepts[i].id,
                    i < result.segments.size() ? result.segments[i].mask : cv::Mat());

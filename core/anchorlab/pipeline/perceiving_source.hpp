@@ -33,7 +33,10 @@ class PerceivingSource : public PerceptSource {
   /// Perceives the next frame. A frame the segmenter rejects (images that disagree) gives an
   /// empty percept list and a warning, and the stream goes on.
   bool next(PerceptFrame& frame) override;
-  void rewind() override { frames_->rewind(); }
+  void rewind() override {
+    frames_->rewind();
+    workspace_.reset();
+  }
   void setFrameViews(bool on) override { frame_views_ = on; }
   void setTruthDetail(bool on) override { truth_detail_ = on; }
 
@@ -42,6 +45,8 @@ class PerceivingSource : public PerceptSource {
   const perception::PerceptionResult* lastResult() const {
     return last_result_ ? &*last_result_ : nullptr;
   }
+  /// The workspace this stream found from its data (README "The workspace").
+  const perception::WorkspaceTracker& workspace() const { return workspace_; }
 
  private:
   std::unique_ptr<sensing::FrameSource> frames_;
@@ -49,7 +54,9 @@ class PerceivingSource : public PerceptSource {
   std::vector<std::string> truth_ids_;
   std::optional<sensing::RgbdFrame> last_frame_;
   std::optional<perception::PerceptionResult> last_result_;
+
   WarningSink sink_;
+  perception::WorkspaceTracker workspace_;
   bool frame_views_ = false;
   bool truth_detail_ = false;
 };

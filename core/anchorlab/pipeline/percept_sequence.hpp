@@ -36,6 +36,9 @@ struct PerceptFrame {
   std::shared_ptr<const FrameView> view;
   /// Frames the live source skipped up to this one, being behind (FrameSource::skippedFrames).
   std::size_t skipped_frames = 0;
+  /// The workspace found from the data for this frame (perception searched for the support);
+  /// null otherwise.
+  std::shared_ptr<const WorkspacePrism> workspace;
   /// Milliseconds per stage of making the percepts (render, segmentation, …), in stage order.
   std::vector<std::pair<std::string, double>> stage_ms;
 };

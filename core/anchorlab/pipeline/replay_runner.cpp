@@ -100,6 +100,7 @@ std::shared_ptr<const Snapshot> ReplayRunner::process(PerceptFrame next, std::si
   snapshot->view = frame.view;
   snapshot->stage_ms = frame.stage_ms;
   snapshot->skipped_frames = frame.skipped_frames;
+  snapshot->workspace = frame.workspace;
   snapshot->stage_ms.emplace_back("anchoring", anchoring_ms);
   snapshot->stage_ms.emplace_back("reasoning", reasoning_ms);
   return snapshot;

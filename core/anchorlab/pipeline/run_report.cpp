@@ -53,6 +53,14 @@ void RunReportBuilder::addFrame(const Snapshot& snapshot) {
   matcher_ = snapshot.matcher;
   reasoner_ = snapshot.reasoner;
   summary_.skipped_frames = snapshot.skipped_frames;
+  if (snapshot.workspace) {
+    if (!workspace_ || workspace_->estimated_at_s != snapshot.workspace->estimated_at_s ||
+        workspace_->base != snapshot.workspace->base) {
+      ++summary_.workspace_estimates;
+    }
+    workspace_ = snapshot.workspace;
+    summary_.workspace = workspace_->description;
+  }
   hidden_.addFrame(snapshot);
   if (!truth_ids_.empty()) {
     tracking_.addFrame(snapshot);
@@ -130,6 +138,7 @@ json RunReportBuilder::report() const {
                   {"spurious_acquisitions", summary_.spurious_acquisitions},
                   {"tracks", summary_.tracks},
                   {"skipped_frames", summary_.skipped_frames},
+                  {"workspace_estimates", summary_.workspace_estimates},
                   {"hidden", hiddenSpellsJson(hidden_.spells())}};
   if (!truth_ids_.empty()) {
     summary["tracking"] = trackingJson(tracking_.result(), tracking_.params());
@@ -145,6 +154,7 @@ json RunReportBuilder::report() const {
             {"truth_ids", truth_ids_}}},
           {"matcher", matcher_},
           {"reasoner", reasoner_},
+          {"workspace", workspace_ ? workspaceJson(*workspace_) : json(nullptr)},
           {"frames", frames_},
           {"events", events_},
           {"queries", queries_},
@@ -169,6 +179,9 @@ std::string formatSummary(const RunSummary& summary) {
   }
   if (summary.skipped_frames > 0) {
     text << "; " << summary.skipped_frames << " live frames skipped (behind the camera)";
+  }
+  if (!summary.workspace.empty()) {
+    text << "\nworkspace: " << summary.workspace;
   }
   if (summary.tracking) {
     text << "\n" << formatTracking(*summary.tracking);

@@ -39,6 +39,10 @@ struct RunSummary {
   std::size_t tracks = 0;
   /// Frames a live source skipped because the run was behind it (it takes the newest).
   std::size_t skipped_frames = 0;
+  /// The workspace found from the data (perception::describeSupport of the last frame's), and
+  /// how many distinct estimates the run used; empty and 0 when none was searched.
+  std::string workspace;
+  std::size_t workspace_estimates = 0;
   /// With ground truth of containment: every spell of an object hidden in a cup or hand.
   std::vector<HiddenSpell> hidden_spells;
   /// With ground truth: the standard multi-object-tracking figures (CLEAR-MOT, IDF1).
@@ -74,6 +78,7 @@ class RunReportBuilder {
   nlohmann::json frames_ = nlohmann::json::array();
   nlohmann::json events_ = nlohmann::json::array();
   RunSummary summary_;
+  std::shared_ptr<const WorkspacePrism> workspace_;
   std::map<std::string, std::string> last_anchor_of_truth_;
   std::map<std::string, std::map<std::string, std::size_t>> anchor_counts_of_truth_;
   std::map<std::string, std::size_t> last_frame_of_truth_;

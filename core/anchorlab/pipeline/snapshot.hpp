@@ -79,6 +79,8 @@ struct Snapshot {
   std::vector<std::pair<std::string, double>> stage_ms;
   /// Frames the live source skipped up to this one (PerceptFrame::skipped_frames).
   std::size_t skipped_frames = 0;
+  /// The workspace found from the data (PerceptFrame::workspace); null when none was searched.
+  std::shared_ptr<const WorkspacePrism> workspace;
 };
 
 /// The snapshot of the system right after it processed `decision` from `percepts`.

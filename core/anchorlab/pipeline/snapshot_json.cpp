@@ -137,6 +137,37 @@ json viewJson(const FrameView& view) {
           {"outlines", outlinesJson(view)}};
 }
 
+json pointsJson(const std::vector<Eigen::Vector3d>& points) {
+  json list = json::array();
+  for (const Eigen::Vector3d& p : points) {
+    list.push_back(json::array({p.x(), p.y(), p.z()}));
+  }
+  return list;
+}
+
+std::vector<Eigen::Vector3d> pointsFrom(const json& list) {
+  std::vector<Eigen::Vector3d> points;
+  for (const json& p : list) {
+    points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+  }
+  return points;
+}
+
+std::shared_ptr<const WorkspacePrism> workspaceFrom(const json& value) {
+  auto prism = std::make_shared<WorkspacePrism>();
+  prism->base = pointsFrom(value.at("base"));
+  prism->top = pointsFrom(value.at("top"));
+  if (prism->base.size() != prism->top.size()) {
+    throw InputError("workspace: base and top have different corner counts");
+  }
+  prism->max_distance_m = value.at("max_distance_m").get<double>();
+  prism->area_m2 = value.at("area_m2").get<double>();
+  prism->camera_height_m = value.at("camera_height_m").get<double>();
+  prism->estimated_at_s = value.at("estimated_at").get<double>();
+  prism->description = value.at("description").get<std::string>();
+  return prism;
+}
+
 std::shared_ptr<FrameView> viewFrom(const json& value) {
   auto view = std::make_shared<FrameView>();
   view->target_frame = value.at("target_frame").get<std::string>();
@@ -272,7 +303,18 @@ json liveSnapshotJson(const Snapshot& snapshot) {
   document["stage_ms"] = std::move(stages);
   document["skipped_frames"] = snapshot.skipped_frames;
   document["view"] = snapshot.view ? viewJson(*snapshot.view) : json(nullptr);
+  document["workspace"] = snapshot.workspace ? workspaceJson(*snapshot.workspace) : json(nullptr);
   return document;
+}
+
+json workspaceJson(const WorkspacePrism& prism) {
+  return {{"base", pointsJson(prism.base)},
+          {"top", pointsJson(prism.top)},
+          {"max_distance_m", prism.max_distance_m},
+          {"area_m2", prism.area_m2},
+          {"camera_height_m", prism.camera_height_m},
+          {"estimated_at", prism.estimated_at_s},
+          {"description", prism.description}};
 }
 
 Snapshot snapshotFromJson(const json& document, const std::string& source) {
@@ -302,8 +344,14 @@ Snapshot snapshotFromJson(const json& document, const std::string& source) {
     }
     // Written since issue 16; older nodes leave it out.
     snapshot.skipped_frames = document.value("skipped_frames", std::size_t{0});
+    // Written since issue 17; older nodes leave it out.
+    if (document.contains("workspace") && !document.at("workspace").is_null()) {
+      snapshot.workspace = workspaceFrom(document.at("workspace"));
+    }
     if (!document.at("view").is_null()) {
-      snapshot.view = viewFrom(document.at("view"));
+      auto view = viewFrom(document.at("view"));
+      view->workspace = snapshot.workspace;
+      snapshot.view = std::move(view);
     }
     return snapshot;
   });

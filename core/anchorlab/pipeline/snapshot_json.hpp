@@ -30,6 +30,10 @@ nlohmann::json frameJson(const Snapshot& snapshot, const std::vector<std::string
 /// Particles are not in it (`anchorlab ros` publishes them as a point cloud).
 nlohmann::json liveSnapshotJson(const Snapshot& snapshot);
 
+/// The workspace found from the data (schemas' "workspace"): the prism's rings in the target
+/// frame, its reach, area, the camera's height above the support and the estimate's time.
+nlohmann::json workspaceJson(const WorkspacePrism& prism);
+
 /// The snapshot a liveSnapshotJson document describes, without particles or images (its view,
 /// when the document has one, holds the pose, table and outlines only). Throws InputError
 /// naming `source` and the first field that is missing or of the wrong type.

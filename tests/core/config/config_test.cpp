@@ -39,6 +39,40 @@ TEST(Config, ShippedDefaultsEqualTheCompiledDefaults) {
   EXPECT_EQ(loaded.oracle.confidence_sigma, compiled.oracle.confidence_sigma);
   EXPECT_EQ(loaded.oracle.attributes.min_points, compiled.oracle.attributes.min_points);
   EXPECT_EQ(loaded.oracle.attributes.box_quantile, compiled.oracle.attributes.box_quantile);
+  const perception::SupportParams& support = loaded.segmentation.support;
+  const perception::SupportParams compiled_support;
+  EXPECT_EQ(support.mode, compiled_support.mode);
+  EXPECT_EQ(support.max_tilt_deg, compiled_support.max_tilt_deg);
+  EXPECT_EQ(support.max_camera_pitch_deg, compiled_support.max_camera_pitch_deg);
+  EXPECT_EQ(support.min_area_m2, compiled_support.min_area_m2);
+  EXPECT_EQ(support.max_distance_m, compiled_support.max_distance_m);
+  EXPECT_EQ(support.min_height_m, compiled_support.min_height_m);
+  EXPECT_EQ(support.max_height_m, compiled_support.max_height_m);
+  EXPECT_EQ(support.hull_margin_m, compiled_support.hull_margin_m);
+  EXPECT_EQ(support.reestimate_s, compiled_support.reestimate_s);
+  EXPECT_EQ(support.moved_angle_deg, compiled_support.moved_angle_deg);
+  EXPECT_EQ(support.moved_offset_m, compiled_support.moved_offset_m);
+  EXPECT_EQ(support.moved_confirmations, compiled_support.moved_confirmations);
+  EXPECT_EQ(support.decimation, compiled_support.decimation);
+  EXPECT_EQ(support.angular_threshold_deg, compiled_support.angular_threshold_deg);
+}
+
+TEST(Config, TheWorkspaceSearchIsConfiguredAndItsMistakesNamed) {
+  const StageParams params = readStageParams(Config::withOverrideText(
+      "perception:\n  segmentation:\n    support: {mode: always, max_distance_m: 2.5}\n",
+      "user.yaml"));
+  EXPECT_EQ(params.segmentation.support.mode, "always");
+  EXPECT_DOUBLE_EQ(params.segmentation.support.max_distance_m, 2.5);
+  EXPECT_EQ(errorOf("perception:\n  segmentation:\n    support: {mode: sometimes}\n"),
+            "user.yaml: perception.segmentation.support.mode: \"sometimes\" is not auto, always "
+            "or never");
+  EXPECT_EQ(errorOf("perception:\n  segmentation:\n    support: {max_distance_m: 0}\n"),
+            "user.yaml: perception.segmentation.support.max_distance_m: must be > 0");
+  EXPECT_NE(errorOf("perception:\n  segmentation:\n    support: {min_height_m: 0.7}\n")
+                .find("min_height_m: must be below max_height_m"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("perception:\n  segmentation:\n    support: {reach: 2}\n"),
+            "user.yaml: unknown key 'perception.segmentation.support.reach'");
 }
 
 TEST(Config, UserFileOverridesSomeKeys) {

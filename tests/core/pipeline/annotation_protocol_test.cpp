@@ -76,10 +76,26 @@ TEST(SnapshotJsonTest, RoundTripKeepsAnchorsBeliefsEventsAndOutlines) {
   view->camera_to_target.translation() = Eigen::Vector3d(0.0, -1.0, 1.5);
   view->table_xy = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
   view->outlines.push_back({"p0", {{{1, 2}, {3, 4}, {5, 1}}}, cv::Rect(1, 1, 5, 4)});
+  auto workspace = std::make_shared<WorkspacePrism>();
+  workspace->base = {{0, 0, 0.015}, {1, 0, 0.015}, {1, 1, 0.015}};
+  workspace->top = {{0, 0, 0.6}, {1, 0, 0.6}, {1, 1, 0.6}};
+  workspace->max_distance_m = 1.5;
+  workspace->area_m2 = 0.5;
+  workspace->camera_height_m = 0.46;
+  workspace->estimated_at_s = 0.2;
+  workspace->description = "support plane 0.46 m below the camera";
+  snapshot.workspace = workspace;
   snapshot.view = view;
   snapshot.stage_ms = {{"segmentation", 12.5}};
 
   const Snapshot back = snapshotFromJson(liveSnapshotJson(snapshot), "test");
+  ASSERT_TRUE(back.workspace);
+  EXPECT_EQ(back.workspace->base, workspace->base);
+  EXPECT_EQ(back.workspace->top, workspace->top);
+  EXPECT_EQ(back.workspace->description, workspace->description);
+  EXPECT_DOUBLE_EQ(back.workspace->camera_height_m, 0.46);
+  ASSERT_TRUE(back.view);
+  EXPECT_EQ(back.view->workspace, back.workspace) << "the view draws the snapshot's workspace";
   EXPECT_EQ(back.frame, 7u);
   ASSERT_EQ(back.anchors.size(), 2u);
   EXPECT_EQ(back.anchors[0].color_word, "red");
@@ -115,6 +131,11 @@ TEST(SnapshotJsonTest, MalformedDocumentsNameTheSourceAndTheField) {
   document = liveSnapshotJson(Snapshot{});
   document["percepts"] = {{{"id", "p0"}, {"truth_id", nullptr}, {"anchor", "a"}, {"action", "?"}}};
   EXPECT_THROW(snapshotFromJson(document, "s"), InputError);
+  document = liveSnapshotJson(Snapshot{});
+  document["workspace"] = {{"base", {{0, 0, 0}}}, {"top", nlohmann::json::array()}};
+  EXPECT_THROW(snapshotFromJson(document, "s"), InputError);
+  document.erase("workspace");  // an older node's snapshot
+  EXPECT_FALSE(snapshotFromJson(document, "s").workspace);
   EXPECT_THROW(requestFromJson({{"op", "explode"}}, "r"), InputError);
   AnnotationRequest request;
   request.op = "explode";

@@ -19,6 +19,7 @@ const QColor kBackground(246, 246, 243);
 const QColor kGridLine(222, 222, 216);
 const QColor kTableFill(233, 226, 210);
 const QColor kTableEdge(150, 138, 115);
+const QColor kWorkspaceEdge(230, 170, 60);
 const QColor kLost(150, 150, 150);
 /// Footprints are drawn at least this wide so a small object stays visible and clickable.
 constexpr double kMinFootprintPx = 8.0;
@@ -104,6 +105,12 @@ void MapView::fitView() {
     for (const Eigen::Vector2d& corner : view->table_xy) {
       low = low.cwiseMin(corner);
       high = high.cwiseMax(corner);
+    }
+  } else if (view != nullptr && view->workspace && !view->workspace->base.empty()) {
+    low = high = view->workspace->base.front().head<2>();
+    for (const Eigen::Vector3d& corner : view->workspace->base) {
+      low = low.cwiseMin(corner.head<2>());
+      high = high.cwiseMax(corner.head<2>());
     }
   } else if (snapshot_ && !snapshot_->anchors.empty()) {
     low = high = snapshot_->anchors.front().position_m.head<2>();
@@ -201,6 +208,16 @@ void MapView::drawGrid(QPainter& painter) const {
 }
 
 void MapView::drawTable(QPainter& painter) const {
+  if (snapshot_->view && snapshot_->view->workspace && !snapshot_->view->workspace->base.empty()) {
+    // The workspace found from the data: its prism's base seen from above, dashed.
+    QPolygonF base;
+    for (const Eigen::Vector3d& corner : snapshot_->view->workspace->base) {
+      base << worldToWidget(corner.head<2>());
+    }
+    painter.setPen(QPen(kWorkspaceEdge, 1.5, Qt::DashLine));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPolygon(base);
+  }
   if (!snapshot_->view || snapshot_->view->table_xy.empty()) {
     return;
   }

@@ -25,6 +25,8 @@ using anchoring::AnchorState;
 
 constexpr double kBackgroundRgb[3] = {0.11, 0.12, 0.14};
 constexpr double kTableRgb[3] = {0.75, 0.75, 0.72};
+/// The workspace found from the data: a thin amber wireframe, distinct from anchors and table.
+constexpr double kWorkspaceRgb[3] = {0.95, 0.70, 0.25};
 constexpr double kCloudPointSizePx = 3.0;
 constexpr double kParticlePointSizePx = 5.0;
 constexpr double kTrailLineWidthPx = 2.0;
@@ -42,6 +44,18 @@ constexpr int kLabelFontSizePx = 14;
 /// is this high on screen, pixels.
 constexpr double kLabelClearance_m = 0.06;
 constexpr int kLabelRowPx = 20;
+
+/// The edges of the workspace prism as point pairs: its base and top rings and the uprights.
+std::vector<Eigen::Vector3d> prismEdges(const pipeline::WorkspacePrism& prism) {
+  std::vector<Eigen::Vector3d> edges;
+  const std::size_t n = std::min(prism.base.size(), prism.top.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = (i + 1) % n;
+    edges.insert(edges.end(), {prism.base[i], prism.base[next], prism.top[i], prism.top[next],
+                               prism.base[i], prism.top[i]});
+  }
+  return edges;
+}
 
 std::array<double, 3> rgbOf(const QColor& color) {
   return {color.redF(), color.greenF(), color.blueF()};
@@ -107,6 +121,10 @@ struct SceneBuilder::Impl {
     table.actor()->GetProperty()->SetLineWidth(2.0);
     renderer->AddActor(cloud.actor());
     renderer->AddActor(table.actor());
+    workspace.actor()->GetProperty()->SetColor(kWorkspaceRgb[0], kWorkspaceRgb[1],
+                                               kWorkspaceRgb[2]);
+    workspace.actor()->GetProperty()->SetLineWidth(1.0);
+    renderer->AddActor(workspace.actor());
   }
 
   ~Impl() {
@@ -135,14 +153,19 @@ struct SceneBuilder::Impl {
           corners.emplace_back(xy.x(), xy.y(), 0.0);
         }
         table.setPoints(corners);
+        workspace.setPoints(view->workspace ? prismEdges(*view->workspace)
+                                            : std::vector<Eigen::Vector3d>{});
       } else {
         cloud.setPoints(std::vector<Eigen::Vector3f>{});
         cloud_rgb->SetNumberOfTuples(0);
         table.setPoints(std::vector<Eigen::Vector3d>{});
+        workspace.setPoints(std::vector<Eigen::Vector3d>{});
       }
       cloud.useVertices();
       table.usePolyline(true);
+      workspace.useSegments();
     }
+    workspace.actor()->SetVisibility(workspace.pointCount() >= 2);
     cloud.actor()->SetVisibility(options.show_cloud && cloud.pointCount() > 0);
     table.actor()->SetVisibility(table.pointCount() >= 2);
   }
@@ -265,6 +288,7 @@ struct SceneBuilder::Impl {
   PolyActor cloud;
   vtkNew<vtkUnsignedCharArray> cloud_rgb;
   PolyActor table;
+  PolyActor workspace;
   std::map<std::string, std::unique_ptr<AnchorActors>> anchors;
   std::shared_ptr<const pipeline::FrameView> shown_view;
   Options options;
