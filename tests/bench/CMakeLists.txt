@@ -16,10 +16,13 @@ add_executable(anchorlab_pcd_sequence_bench pcd_sequence_bench.cpp)
 target_link_libraries(anchorlab_pcd_sequence_bench PRIVATE anchorlab_cloud benchmark::benchmark
                       anchorlab_warnings)
 
-# Perception per stage and in total, sd and qhd, organized vs voxel/RANSAC/k-d tree (issue 4).
+# Perception per stage and in total, sd and qhd, organized vs voxel/RANSAC/k-d tree (issue 4);
+# the real Kinect frames of tests/data with the workspace found from the data (issue 17).
 add_executable(anchorlab_perception_bench perception_bench.cpp)
 target_link_libraries(anchorlab_perception_bench PRIVATE anchorlab_cloud benchmark::benchmark
                       anchorlab_warnings)
+target_compile_definitions(anchorlab_perception_bench PRIVATE
+                           ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # DDC particle filter step time against particles and tracked objects (issue 5).
 add_executable(anchorlab_ddc_bench ddc_bench.cpp)

@@ -8,17 +8,21 @@
 // truth.json) and ours.json for tests/bench/open3d_compare.py, then runs the benchmarks.
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <string>
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <anchorlab/classification/classifier_choice.hpp>
 #include <anchorlab/cloud/naive_segmenter.hpp>
+#include <anchorlab/cloud/organized_plane_finder.hpp>
+#include <anchorlab/cloud/pcd_sequence_source.hpp>
 #include <anchorlab/cloud/organized_segmenter.hpp>
 #include <anchorlab/cloud/pcd_sequence_writer.hpp>
 #include <anchorlab/config/stage_params.hpp>
@@ -103,6 +107,108 @@ BENCHMARK_CAPTURE(perceive, organized_sd, "organized", "sd")->Unit(benchmark::kM
 BENCHMARK_CAPTURE(perceive, organized_qhd, "organized", "qhd")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(perceive, naive_sd, "naive", "sd")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(perceive, naive_qhd, "naive", "qhd")->Unit(benchmark::kMillisecond);
+
+// --- Real frames (issue 17): the whole 640 × 480 Kinect frame, no workspace given ----------
+
+const sensing::RgbdFrame& realFrame(const std::string& file) {
+  static std::map<std::string, sensing::RgbdFrame> cache;
+  sensing::RgbdFrame& frame = cache[file];
+  if (frame.points.empty()) {
+    // A plain PCD directory of the one file, as a user's recording would be.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("anchorlab_bench_" + std::to_string(::getpid()) + "_" + file);
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(std::string(ANCHORLAB_SOURCE_DIR) + "/tests/data/pcl/" + file,
+                               dir / file, std::filesystem::copy_options::overwrite_existing);
+    cloud::PcdSequenceSource source(dir.string(), {});
+    source.next(frame);
+    std::filesystem::remove_all(dir);
+  }
+  return frame;
+}
+
+perception::WorkspaceFinding finding() {
+  perception::WorkspaceFinding workspace;
+  workspace.finder =
+      std::make_shared<const cloud::OrganizedPlaneFinder>(stageParams().segmentation);
+  workspace.params = stageParams().segmentation.support;
+  workspace.box_frame = stageParams().segmentation.workspace.frame;
+  return workspace;
+}
+
+// A stream of the frame at 30 Hz: the workspace is searched on the first frame and every
+// reestimate_s, as a camera's stream would have it; the stage times are means per frame.
+// With `find` false, the frame as before issue 17: the whole image segmented, nothing cropped.
+void perceiveReal(benchmark::State& state, const char* file, bool find) {
+  const perception::PerceptionPipeline pipeline(
+      makeSegmenter("organized"), stageParams().oracle.attributes,
+      classification::setupClassifier(stageParams().classifier).classifier, finding());
+  perception::WorkspaceTracker tracker(stageParams().segmentation.support);
+  std::map<std::string, double> stage_ms;
+  double total = 0.0;
+  double searches_ms = 0.0;
+  std::size_t runs = 0;
+  std::size_t percepts = 0;
+  for (auto _ : state) {
+    sensing::RgbdFrame frame = realFrame(file);
+    frame.time_s = static_cast<double>(runs) / 30.0;
+    const int searches = tracker.searches();
+    const perception::PerceptionResult result =
+        find ? pipeline.perceive(frame, &tracker) : pipeline.perceive(frame);
+    for (const auto& [stage, ms] : result.stage_ms) {
+      stage_ms[stage] += ms;
+      if (stage == "workspace" && tracker.searches() > searches) {
+        searches_ms += ms;
+      }
+    }
+    total += result.totalMs();
+    percepts = result.percepts.size();
+    ++runs;
+  }
+  for (const auto& [stage, ms] : stage_ms) {
+    state.counters[stage + "_ms"] = ms / static_cast<double>(runs);
+  }
+  state.counters["total_ms"] = total / static_cast<double>(runs);
+  state.counters["search_ms"] = searches_ms / std::max(1, tracker.searches());
+  state.counters["percepts"] = static_cast<double>(percepts);
+}
+
+BENCHMARK_CAPTURE(perceiveReal, milk_carton_vga, "milk_cartoon_all_small_clorox.pcd", true)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(perceiveReal, office_vga, "office1.pcd", true)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(perceiveReal, milk_carton_vga_whole_frame, "milk_cartoon_all_small_clorox.pcd",
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(perceiveReal, office_vga_whole_frame, "office1.pcd", false)
+    ->Unit(benchmark::kMillisecond);
+
+// The workspace search itself (planes on the decimated grid, then the support's choice and
+// prism), on the shell game's sd and qHD frames and the real frames.
+void searchWorkspace(benchmark::State& state, const sensing::RgbdFrame& frame) {
+  const cloud::OrganizedPlaneFinder finder(stageParams().segmentation);
+  const perception::SupportParams& params = stageParams().segmentation.support;
+  const auto [up, tilt] = perception::upOf(frame, params);
+  bool found = false;
+  for (auto _ : state) {
+    const perception::SupportSurface support =
+        perception::chooseSupport(finder.planes(frame, params), up, tilt, params);
+    found = support.hasPlane();
+  }
+  state.counters["found"] = found ? 1.0 : 0.0;
+}
+
+void searchShellGame(benchmark::State& state, const char* preset) {
+  searchWorkspace(state, shellGame(preset).front());
+}
+void searchReal(benchmark::State& state, const char* file) { searchWorkspace(state, realFrame(file)); }
+
+BENCHMARK_CAPTURE(searchShellGame, sd, "sd")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(searchShellGame, qhd, "qhd")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(searchReal, milk_carton_vga, "milk_cartoon_all_small_clorox.pcd")
+    ->Unit(benchmark::kMillisecond);
 
 void printComparison() {
   std::printf("\n%-6s %-10s %9s %9s %9s %11s %15s %10s %7s %7s\n", "stream", "pipeline", "normals",
