@@ -108,6 +108,7 @@ add_library(anchorlab_core STATIC
   anchorlab/classification/feature_classifier.cpp
   anchorlab/classification/classifier_io.cpp
   anchorlab/classification/classifier_trainer.cpp
+  anchorlab/classification/novelty_model.cpp
   anchorlab/classification/simulated_segments.cpp
   anchorlab/classification/segment_directory.cpp
   anchorlab/classification/dnn_classifier.cpp

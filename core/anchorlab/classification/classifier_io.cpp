@@ -34,6 +34,7 @@ json metadataToJson(const ClassifierMetadata& m) {
   } else {
     j["metrics"] = nullptr;
   }
+  j["novelty"] = m.novelty ? noveltyJson(*m.novelty) : json(nullptr);
   return j;
 }
 
@@ -54,6 +55,9 @@ ClassifierMetadata metadataFromJson(const json& j) {
     m.metrics = ClassifierMetrics{
         metrics.at("accuracy").get<double>(), metrics.value("samples", std::size_t{0}),
         metrics.value("confusion", std::vector<std::vector<std::size_t>>{})};
+  }
+  if (j.contains("novelty") && !j.at("novelty").is_null()) {
+    m.novelty = noveltyFromJson(j.at("novelty"), m.feature_count);
   }
   return m;
 }
@@ -112,6 +116,9 @@ LoadedClassifier loadFromStorage(const std::string& name, const std::string* tex
   LoadedClassifier loaded;
   try {
     loaded.classifier = std::make_shared<FeatureClassifier>(forest, metadata.labels, name);
+    if (metadata.novelty) {
+      loaded.classifier->setNovelty(*metadata.novelty);
+    }
   } catch (const std::exception& e) {
     throw InputError(name + ": " + e.what());
   }
@@ -148,7 +155,10 @@ LoadedClassifier loadFeatureClassifierFromText(const std::string& model_text,
 void saveFeatureClassifier(const FeatureClassifier& classifier, const ClassifierMetadata& metadata,
                            const std::string& path) {
   ClassifierMetadata sidecar = metadata;
-  sidecar.labels = classifier.labels();
+  sidecar.labels = classifier.trainedLabels();
+  if (!classifier.novelty().empty()) {
+    sidecar.novelty = classifier.novelty();
+  }
   sidecar.feature_layout_version = kFeatureLayoutVersion;
   sidecar.feature_count = kFeatureCount;
   saveModelWithSidecar(classifier.model(), path, classifierSidecarPath(path),

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <anchorlab/classification/novelty_model.hpp>
+
 namespace anchorlab::classification {
 
 /// Held-out quality of a classifier.
@@ -38,6 +40,9 @@ struct ClassifierMetadata {
   /// Seed of the stratified 70/30 split.
   std::uint64_t split_seed = 0;
   std::optional<ClassifierMetrics> metrics;
+  /// How unlike its training segments a segment may be before it is unknown; models trained
+  /// before it existed have none and never answer unknown.
+  std::optional<NoveltyModel> novelty;
   /// ISO-8601 UTC time of training.
   std::string created;
   /// anchorlab version that wrote it.

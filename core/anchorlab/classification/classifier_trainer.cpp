@@ -99,6 +99,50 @@ std::shared_ptr<FeatureClassifier> trainFeatureClassifier(
   return std::make_shared<FeatureClassifier>(forest, std::move(labels), "trained in memory");
 }
 
+namespace {
+
+std::vector<float> featuresOf(const LabelledSegment& segment) {
+  try {
+    return segmentFeatures(segment.input());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(segment.source + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+NoveltyModel fitNoveltyModel(const FeatureClassifier& classifier,
+                             const std::vector<LabelledSegment>& segments,
+                             const std::vector<std::size_t>& train,
+                             const std::vector<std::size_t>& held_out) {
+  if (train.empty() || held_out.empty()) {
+    throw std::invalid_argument(
+        "the unknown class needs training and held-out segments to calibrate on");
+  }
+  std::vector<std::vector<float>> features;
+  std::vector<std::string> labels;
+  for (const std::size_t index : train) {
+    std::vector<float> row = featuresOf(segments.at(index));
+    row.resize(kNoveltyFeatureCount);
+    features.push_back(std::move(row));
+    labels.push_back(segments.at(index).label);
+  }
+  NoveltyModel model = fitNovelty(features, labels);
+  std::vector<double> distances;
+  std::vector<double> confidences;
+  for (const std::size_t index : held_out) {
+    const std::vector<float> held = featuresOf(segments.at(index));
+    distances.push_back(model.distance(held));
+    double top = 0.0;
+    for (const auto& [label, p] : classifier.classifyFeatures(held)) {
+      top = std::max(top, p);
+    }
+    confidences.push_back(top);
+  }
+  calibrateNovelty(model, std::move(distances), std::move(confidences));
+  return model;
+}
+
 std::string topLabel(const ClassDistribution& distribution) {
   std::string best;
   double best_p = -1.0;

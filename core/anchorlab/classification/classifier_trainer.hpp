@@ -54,6 +54,15 @@ ClassifierMetrics evaluateClassifier(const Classifier& classifier,
                                      const std::vector<std::size_t>& indices,
                                      const std::vector<std::string>& labels);
 
+/// The novelty model of `classifier` (README "Unknown objects"): fitted to the features of the
+/// segments at `train`, its thresholds calibrated on those at `held_out` (the classifier's own
+/// confidences there). Throws std::invalid_argument when either is empty, std::runtime_error
+/// naming a segment whose features cannot be computed.
+NoveltyModel fitNoveltyModel(const FeatureClassifier& classifier,
+                             const std::vector<LabelledSegment>& segments,
+                             const std::vector<std::size_t>& train,
+                             const std::vector<std::size_t>& held_out);
+
 /// The most likely label of a distribution (the first of equals in label order), or "" when
 /// it is empty.
 std::string topLabel(const ClassDistribution& distribution);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <stdexcept>
 
 #include <anchorlab/classification/feature_classifier.hpp>
@@ -7,7 +8,10 @@ namespace anchorlab::classification {
 
 FeatureClassifier::FeatureClassifier(cv::Ptr<cv::ml::RTrees> forest,
                                      std::vector<std::string> labels, std::string source)
-    : forest_(std::move(forest)), labels_(std::move(labels)), source_(std::move(source)) {
+    : forest_(std::move(forest)),
+      labels_(std::move(labels)),
+      answers_(labels_),
+      source_(std::move(source)) {
   if (!forest_ || !forest_->isTrained() || !forest_->isClassifier()) {
     throw std::invalid_argument("feature classifier needs a trained classification forest");
   }
@@ -55,11 +59,28 @@ ClassDistribution FeatureClassifier::classifyFeatures(const std::vector<float>& 
   if (total <= 0.0) {
     return {};
   }
+  double top = 0.0;
   for (int c = 0; c < votes.cols; ++c) {
-    distribution[labels_[static_cast<std::size_t>(votes.at<int>(0, c))]] +=
-        votes.at<int>(1, c) / total;
+    double& p = distribution[labels_[static_cast<std::size_t>(votes.at<int>(0, c))]];
+    p += votes.at<int>(1, c) / total;
+    top = std::max(top, p);
+  }
+  if (!novelty_.empty() && novelty_.isUnknown(features, top)) {
+    return {{kUnknownLabel, 1.0}};
   }
   return distribution;
+}
+
+void FeatureClassifier::setNovelty(NoveltyModel novelty) {
+  if (!novelty.empty() && novelty.mean.size() > static_cast<std::size_t>(kFeatureCount)) {
+    throw std::invalid_argument("novelty model of " + std::to_string(novelty.mean.size()) +
+                                " features for a classifier of " + std::to_string(kFeatureCount));
+  }
+  novelty_ = std::move(novelty);
+  answers_ = labels_;
+  if (!novelty_.empty()) {
+    answers_.push_back(kUnknownLabel);
+  }
 }
 
 std::vector<int> FeatureClassifier::predictIndices(const cv::Mat& features) const {
@@ -78,7 +99,8 @@ int FeatureClassifier::treeCount() const {
 
 std::string FeatureClassifier::describe() const {
   return "feature random forest (" + std::to_string(treeCount()) + " trees, " +
-         std::to_string(labels_.size()) + " labels) " + source_;
+         std::to_string(labels_.size()) + " labels" + (novelty_.empty() ? "" : ", or unknown") +
+         ") " + source_;
 }
 
 }  // namespace anchorlab::classification

@@ -6,6 +6,7 @@
 #include <opencv2/ml.hpp>
 
 #include <anchorlab/classification/classifier.hpp>
+#include <anchorlab/classification/novelty_model.hpp>
 
 namespace anchorlab::classification {
 
@@ -24,7 +25,8 @@ class FeatureClassifier : public Classifier {
   FeatureClassifier(cv::Ptr<cv::ml::RTrees> forest, std::vector<std::string> labels,
                     std::string source);
 
-  /// Vote fractions of the trees for every label (labels no tree voted for get 0).
+  /// Vote fractions of the trees for every label (labels no tree voted for get 0); with a
+  /// novelty model, {kUnknownLabel: 1} for a segment it calls unknown.
   ClassDistribution classify(const ClassifierInput& input) const override;
   /// The same for a feature vector already computed (kFeatureCount values).
   ClassDistribution classifyFeatures(const std::vector<float>& features) const;
@@ -32,7 +34,13 @@ class FeatureClassifier : public Classifier {
   /// (CV_32F, kFeatureCount columns).
   std::vector<int> predictIndices(const cv::Mat& features) const;
 
-  const std::vector<std::string>& labels() const override { return labels_; }
+  /// The trained labels, and kUnknownLabel last with a novelty model.
+  const std::vector<std::string>& labels() const override { return answers_; }
+  /// The labels the forest was trained on, in response order.
+  const std::vector<std::string>& trainedLabels() const { return labels_; }
+  /// Lets the classifier answer unknown (NoveltyModel); an empty model switches that off.
+  void setNovelty(NoveltyModel novelty);
+  const NoveltyModel& novelty() const { return novelty_; }
   /// E.g. "feature random forest (100 trees, 6 labels) models/classifier/default.yml".
   std::string describe() const override;
 
@@ -43,7 +51,9 @@ class FeatureClassifier : public Classifier {
  private:
   cv::Ptr<cv::ml::RTrees> forest_;
   std::vector<std::string> labels_;
+  std::vector<std::string> answers_;
   std::string source_;
+  NoveltyModel novelty_;
 };
 
 }  // namespace anchorlab::classification

@@ -92,14 +92,15 @@ TEST(FallbackClassifier, AnUnknownTopLabelOrNoAnswerFallsBack) {
 
 class ClassifierChoiceTest : public test::TempDirTest {};
 
-TEST_F(ClassifierChoiceTest, TheShippedModelKnowsTheSimulatorsClasses) {
+TEST_F(ClassifierChoiceTest, TheShippedModelKnowsTheSimulatorsClassesAndSaysWhenItDoesNot) {
   ASSERT_TRUE(hasDefaultClassifier());
   ClassifierChoice choice;
   const ClassifierSetup setup = setupClassifier(choice);
   ASSERT_TRUE(setup.classifier);
   EXPECT_TRUE(setup.warnings.empty());
   EXPECT_EQ(setup.classifier->labels(),
-            (std::vector<std::string>{"apple", "ball", "block", "box", "cup", "hand"}));
+            (std::vector<std::string>{"apple", "ball", "block", "box", "cup", "hand", "object"}));
+  EXPECT_NE(setup.classifier->describe().find("or unknown"), std::string::npos);
   EXPECT_NE(setup.classifier->describe().find(kDefaultClassifierName), std::string::npos);
   choice.model = "none";
   EXPECT_FALSE(setupClassifier(choice).classifier);

@@ -121,6 +121,86 @@ TEST_F(FeatureClassifierTest, HeldOutAccuracyOnSimulatedSegments) {
   EXPECT_EQ(counted, split.test.size());
 }
 
+TEST_F(FeatureClassifierTest, SaysUnknownForASegmentUnlikeItsTrainingAndKeepsThatThroughSaving) {
+  const auto& segments = smallSet();
+  const StratifiedSplit split = stratifiedSplit(segments, 0.7, 1);
+  const std::vector<std::string> labels = labelsOf(segments);
+  const auto classifier = trainFeatureClassifier(segments, split.train, labels, ForestParams{});
+  const NoveltyModel novelty = fitNoveltyModel(*classifier, segments, split.train, split.test);
+  EXPECT_EQ(novelty.calibration_samples, split.test.size());
+  EXPECT_GT(novelty.max_distance, 0.0);
+  EXPECT_LE(novelty.min_confidence, 0.5);
+  classifier->setNovelty(novelty);
+  EXPECT_EQ(classifier->labels().back(), kUnknownLabel);
+  EXPECT_EQ(classifier->trainedLabels(), labels);
+  // Held-out segments of the classes it knows are still named: unknown answers count wrong.
+  const ClassifierMetrics metrics = evaluateClassifier(*classifier, segments, split.test, labels);
+  EXPECT_GE(metrics.accuracy, 0.95);
+  // A 40 cm magenta slab is nothing it was trained on.
+  const LabelledSegment slab =
+      test::flatSegment(cv::Scalar(255, 0, 255), 80, 120, {0.4, 0.05, 0.3}, "slab");
+  EXPECT_EQ(classifier->classify(slab.input()), (ClassDistribution{{kUnknownLabel, 1.0}}));
+  EXPECT_GT(novelty.distance(segmentFeatures(slab.input())), novelty.max_distance);
+  // Saved and loaded, it answers the same, unknown included.
+  ClassifierMetadata metadata;
+  saveFeatureClassifier(*classifier, metadata, path("model.yml"));
+  const LoadedClassifier loaded = loadFeatureClassifier(path("model.yml"));
+  ASSERT_TRUE(loaded.metadata.novelty);
+  EXPECT_EQ(loaded.classifier->labels(), classifier->labels());
+  EXPECT_EQ(loaded.classifier->classify(slab.input()), classifier->classify(slab.input()));
+  for (std::size_t i = 0; i < segments.size(); i += 23) {
+    EXPECT_EQ(loaded.classifier->classify(segments[i].input()),
+              classifier->classify(segments[i].input()));
+  }
+}
+
+TEST(NoveltyModel, FitsCentresCalibratesAndRejectsMalformedSidecars) {
+  // Two labels, two features: "a" near (0, 0), "b" near (10, 10).
+  std::vector<std::vector<float>> features;
+  std::vector<std::string> labels;
+  for (int i = 0; i < 50; ++i) {
+    const float jitter = static_cast<float>(i % 5) * 0.1f;
+    features.push_back({jitter, -jitter});
+    labels.push_back("a");
+    features.push_back({10.0f + jitter, 10.0f - jitter});
+    labels.push_back("b");
+  }
+  NoveltyModel model = fitNovelty(features, labels);
+  ASSERT_EQ(model.centres.size(), 2u);
+  EXPECT_NEAR(model.mean[0], 5.2, 1e-5);
+  // Spread: the standard deviation (about 5) rather than the floor.
+  EXPECT_NEAR(model.scale[0], 5.0, 0.05);
+  EXPECT_LT(model.distance({0.2f, -0.2f}), 0.05);
+  EXPECT_LT(model.distance({10.1f, 9.9f}), 0.05);
+  EXPECT_GT(model.distance({5.0f, 5.0f}), 0.9);  // between the two: like neither
+  calibrateNovelty(model, {0.01, 0.02, 0.03, 0.04}, {0.9, 0.95, 1.0, 1.0});
+  EXPECT_DOUBLE_EQ(model.max_distance, 1.25 * 0.04);
+  EXPECT_DOUBLE_EQ(model.min_confidence, 0.5);
+  EXPECT_TRUE(model.isUnknown({5.0f, 5.0f}, 1.0));
+  EXPECT_TRUE(model.isUnknown({0.0f, 0.0f}, 0.4));
+  EXPECT_FALSE(model.isUnknown({0.0f, 0.0f}, 0.9));
+  EXPECT_THROW(calibrateNovelty(model, {}, {}), std::invalid_argument);
+  EXPECT_THROW(fitNovelty({}, {}), std::invalid_argument);
+  EXPECT_THROW(model.distance({1.0f}), std::invalid_argument);
+
+  const NoveltyModel back = noveltyFromJson(noveltyJson(model), 2);
+  EXPECT_EQ(back.mean, model.mean);
+  EXPECT_EQ(back.centres, model.centres);
+  EXPECT_EQ(back.max_distance, model.max_distance);
+  nlohmann::json broken = noveltyJson(model);
+  broken["scale"] = {1.0, 0.0};
+  EXPECT_THROW(noveltyFromJson(broken, 2), std::invalid_argument);
+  broken = noveltyJson(model);
+  broken.erase("centres");
+  try {
+    noveltyFromJson(broken, 2);
+    FAIL() << "a novelty model without centres loaded";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "novelty.centres: missing");
+  }
+  EXPECT_THROW(noveltyFromJson(noveltyJson(model), 1), std::invalid_argument);
+}
+
 // The honest figure: the shipped model on variants of every scenario it was not trained on
 // (it saw variants 0–2: other colours, poses, light and noise here).
 TEST(DefaultClassifier, AccurateOnScenarioVariantsItNeverSaw) {
@@ -141,7 +221,28 @@ TEST(DefaultClassifier, AccurateOnScenarioVariantsItNeverSaw) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
       static_cast<double>(unseen.size());
-  EXPECT_GE(metrics.accuracy, 0.95) << unseen.size() << " segments";
+  // The same forest without the unknown class, to show what the unknown class costs here.
+  FeatureClassifier forest_only = *classifier;
+  forest_only.setNovelty({});
+  const ClassifierMetrics named = evaluateClassifier(forest_only, unseen, all, forest_only.labels());
+  std::size_t unknown = 0;
+  std::size_t unknown_by_distance = 0;
+  for (const LabelledSegment& segment : unseen) {
+    const std::vector<float> features = segmentFeatures(segment.input());
+    if (topLabel(classifier->classifyFeatures(features)) == kUnknownLabel) {
+      ++unknown;
+      unknown_by_distance +=
+          classifier->novelty().distance(features) > classifier->novelty().max_distance ? 1 : 0;
+    }
+  }
+  std::printf("without the unknown class: accuracy %.4f; %zu answered unknown (%zu by distance)\n",
+              named.accuracy, unknown, unknown_by_distance);
+  // Named right by the forest alone on ≥ 95 %; the unknown class takes the segments the forest
+  // is unsure of (most likely label below 0.5) or that are unlike its training, which costs
+  // some right answers too: ≥ 93 % are still named right, at most 5 % unknown.
+  EXPECT_GE(named.accuracy, 0.95) << unseen.size() << " segments";
+  EXPECT_GE(metrics.accuracy, 0.93) << unseen.size() << " segments";
+  EXPECT_LE(static_cast<double>(unknown), 0.05 * static_cast<double>(unseen.size()));
   RecordProperty("accuracy_unseen_variant", std::to_string(metrics.accuracy));
   RecordProperty("classify_ms", std::to_string(ms));
   std::printf(

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <anchorlab/classification/classifier_choice.hpp>
+#include <anchorlab/classification/novelty_model.hpp>
 #include <anchorlab/cloud/organized_plane_finder.hpp>
 #include <anchorlab/cloud/organized_segmenter.hpp>
 #include <anchorlab/cloud/pcd_sequence_source.hpp>
@@ -280,6 +281,29 @@ TEST_F(RealWorkspaceTest, TheOfficeFrameAnchorsNothingBeyondReachAndFewWithinAFa
       EXPECT_EQ(far, 0u) << "a segment reaches beyond " << reach << " m";
     }
   }
+}
+
+// The shipped classifier was trained on rendered solids only: on the real frames' segments (the
+// whole frame's, so the chair parts and the office's furniture count too) it says unknown.
+TEST_F(RealWorkspaceTest, TheShippedClassifierCallsRealSegmentsUnknown) {
+  std::size_t segments = 0;
+  std::size_t unknown = 0;
+  for (const char* file : {"milk_cartoon_all_small_clorox.pcd", "office1.pcd"}) {
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    fs::copy_file(dataFile(file), root_ / file);
+    const sensing::RgbdFrame frame = readFrame(root_);
+    const PerceptionResult result = realPipeline(defaults().segmentation)->perceive(frame);
+    std::size_t here = 0;
+    for (const anchoring::Percept& percept : result.percepts) {
+      here += percept.class_label == classification::kUnknownLabel ? 1 : 0;
+    }
+    std::printf("%s: %zu of %zu segments unknown\n", file, here, result.percepts.size());
+    segments += result.percepts.size();
+    unknown += here;
+  }
+  EXPECT_GT(segments, 150u);
+  EXPECT_GE(static_cast<double>(unknown), 0.9 * static_cast<double>(segments));
 }
 
 // --- A real-looking sequence: the milk carton frame shaken and one object moved ---------------
