@@ -173,7 +173,7 @@ int runNode(const QCommandLineParser& parser) {
     last_header.frame_id = last->view && last->view->target_frame != "camera"
                                ? last->view->target_frame
                                : camera.lastFrameId();
-    link.publish(*last, last_header);
+    link.publish(*last, last_header, camera.lastFrameId());
     ++processed;
   }
   std::printf("anchorlab ros: %zu frames processed, %zu anchors\n", processed,

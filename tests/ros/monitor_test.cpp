@@ -3,6 +3,8 @@
 // mode. The window shows the node's snapshots with the camera's images and the node's particles,
 // and annotation through its widgets is decided by the node and stored here.
 #include <filesystem>
+#include <mutex>
+#include <optional>
 
 #include <QAction>
 #include <QSignalSpy>
@@ -10,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
+#include <tf2_msgs/TFMessage.h>
+#include <boost/function.hpp>
 
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/ros/monitor_link.hpp>
@@ -52,6 +56,21 @@ TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
   window.openLabelStore(store_path, QStringLiteral("ada"));
   ASSERT_TRUE(opened.wait(10000));
 
+  // The camera publishes no pose: the node finds the table and puts its frame on /tf.
+  std::mutex tf_mutex;
+  std::optional<geometry_msgs::TransformStamped> table_transform;
+  const boost::function<void(const tf2_msgs::TFMessage::ConstPtr&)> on_tf =
+      [&](const tf2_msgs::TFMessage::ConstPtr& message) {
+        const std::lock_guard<std::mutex> lock(tf_mutex);
+        for (const geometry_msgs::TransformStamped& t : message->transforms) {
+          if (t.child_frame_id == "table") {
+            table_transform = t;
+          }
+        }
+      };
+  ::ros::NodeHandle tf_handle;
+  const ::ros::Subscriber tf_sub = tf_handle.subscribe<tf2_msgs::TFMessage>("/tf", 16, on_tf);
+
   // Both the node and the window listen to the camera before it plays.
   test::CameraPublisher camera;
   ASSERT_TRUE(test::waitFor([&] { return camera.subscribers() >= 2; }, 60))
@@ -87,6 +106,27 @@ TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
   // The node's snapshot, the camera's images of its stamp and the node's particles.
   const ui::SnapshotPtr live = window.latestSnapshot();
   ASSERT_TRUE(live->view);
+  // Positions are in the table's frame, which /tf hangs below the camera's: the camera is 0.6 m
+  // above the simulated table.
+  EXPECT_EQ(live->view->target_frame, "table");
+  ASSERT_TRUE(test::waitFor(
+      [&] {
+        const std::lock_guard<std::mutex> lock(tf_mutex);
+        return table_transform.has_value();
+      },
+      30))
+      << "no /tf transform of the table frame";
+  {
+    const std::lock_guard<std::mutex> lock(tf_mutex);
+    EXPECT_FALSE(table_transform->header.frame_id.empty());
+    EXPECT_NE(table_transform->header.frame_id, "table");
+    const auto& r = table_transform->transform.rotation;
+    const auto& t = table_transform->transform.translation;
+    Eigen::Isometry3d table_in_camera = Eigen::Isometry3d::Identity();
+    table_in_camera.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+    table_in_camera.translation() = Eigen::Vector3d(t.x, t.y, t.z);
+    EXPECT_NEAR((table_in_camera.inverse() * Eigen::Vector3d::Zero()).z(), 0.6, 0.03);
+  }
   EXPECT_EQ(live->view->bgr.cols, 960);
   EXPECT_FALSE(live->view->cloud_points.empty());
   EXPECT_EQ(live->view->outlines.size(), live->percepts.size());

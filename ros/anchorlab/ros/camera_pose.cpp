@@ -24,6 +24,16 @@ tf2_msgs::TFMessage cameraPoseMessage(const sensing::RgbdFrame& frame, const ::r
   return message;
 }
 
+tf2_msgs::TFMessage supportFrameMessage(const Eigen::Isometry3d& camera_to_support,
+                                        const std::string& support_frame,
+                                        const ::ros::Time& stamp,
+                                        const std::string& camera_frame_id) {
+  sensing::RgbdFrame frame;  // cameraPoseMessage's parent → child, with the roles swapped
+  frame.target_frame = camera_frame_id;
+  frame.camera_to_target = camera_to_support.inverse();
+  return cameraPoseMessage(frame, stamp, support_frame);
+}
+
 void addCameraPoses(const tf2_msgs::TFMessage& message, CameraPoses& poses) {
   for (const geometry_msgs::TransformStamped& t : message.transforms) {
     const auto& q = t.transform.rotation;

@@ -26,6 +26,14 @@ using CameraPoses = std::map<std::string, CameraPose>;
 tf2_msgs::TFMessage cameraPoseMessage(const sensing::RgbdFrame& frame, const ::ros::Time& stamp,
                                       const std::string& frame_id);
 
+/// The frame of a support found from the data (target frame "table") as a /tf message: the
+/// support's pose in the camera frame `camera_frame_id`, from the frame's `camera_to_support`
+/// (optical → support), so the support hangs below the camera in any TF tree it is in.
+tf2_msgs::TFMessage supportFrameMessage(const Eigen::Isometry3d& camera_to_support,
+                                        const std::string& support_frame,
+                                        const ::ros::Time& stamp,
+                                        const std::string& camera_frame_id);
+
 /// Adds (or replaces) the transforms of `message` to `poses`.
 void addCameraPoses(const tf2_msgs::TFMessage& message, CameraPoses& poses);
 

@@ -5,6 +5,7 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/pipeline/snapshot_json.hpp>
 #include <anchorlab/ros/anchor_markers.hpp>
+#include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/node_link.hpp>
 
 namespace anchorlab::ros {
@@ -18,12 +19,14 @@ void NodeLink::advertise() {
   // Drop the old registrations first: roscpp hands out the existing publication for a topic
   // still advertised, without telling the (new) master about it.
   markers_ = {};
+  tf_ = {};
   particles_ = {};
   snapshot_ = {};
   reply_ = {};
   requests_ = {};
   ::ros::NodeHandle& nh = *handle_;
   markers_ = nh.advertise<visualization_msgs::MarkerArray>(topics_.markers(), 4);
+  tf_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 16);
   particles_ = nh.advertise<sensor_msgs::PointCloud2>(topics_.particles(), 4);
   snapshot_ = nh.advertise<std_msgs::String>(topics_.snapshot(), 8);
   reply_ = nh.advertise<std_msgs::String>(topics_.reply(), 16);
@@ -34,7 +37,13 @@ void NodeLink::advertise() {
   requests_ = nh.subscribe<std_msgs::String>(topics_.request(), 16, on_request);
 }
 
-void NodeLink::publish(const pipeline::Snapshot& snapshot, const std_msgs::Header& header) {
+void NodeLink::publish(const pipeline::Snapshot& snapshot, const std_msgs::Header& header,
+                       const std::string& camera_frame_id) {
+  if (snapshot.view && snapshot.view->target_frame == "table" && !camera_frame_id.empty() &&
+      camera_frame_id != header.frame_id) {
+    tf_.publish(supportFrameMessage(snapshot.view->camera_to_target, "table", header.stamp,
+                                    camera_frame_id));
+  }
   // Particles first: a monitor that has the document waits for its particles, not the other
   // way round.
   particles_.publish(particleCloud(snapshot, header));

@@ -30,7 +30,10 @@ class NodeLink {
   void advertise();
   /// The snapshot on all three topics; the JSON document also gets `header`'s stamp
   /// ({"sec", "nsec"}) and frame id, which is how a monitor pairs it with images and particles.
-  void publish(const pipeline::Snapshot& snapshot, const std_msgs::Header& header);
+  /// A snapshot in the frame of a support found from the data ("table") also puts that frame on
+  /// /tf, below `camera_frame_id` (the cloud's frame id), so RViz can place its markers.
+  void publish(const pipeline::Snapshot& snapshot, const std_msgs::Header& header,
+               const std::string& camera_frame_id = "");
   /// Requests received since the last call, oldest first.
   std::vector<pipeline::AnnotationRequest> takeRequests();
   void reply(const pipeline::AnnotationReply& reply);
@@ -43,6 +46,7 @@ class NodeLink {
   AnchorlabTopics topics_;
   std::unique_ptr<::ros::NodeHandle> handle_;
   ::ros::Publisher markers_;
+  ::ros::Publisher tf_;
   ::ros::Publisher particles_;
   ::ros::Publisher snapshot_;
   ::ros::Publisher reply_;
