@@ -61,3 +61,10 @@ add_test(NAME app_cli_labels
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_labels_test.sh
           $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
 set_tests_properties(app_cli_labels PROPERTIES LABELS "app" TIMEOUT 600)
+# The README's worked example of --classifier dnn:MODEL[,LABELS]: a tiny Darknet network the
+# script writes, its classes on the anchors, and the fallback rules (known_labels, a truncated
+# weights file with and without fallback).
+add_test(NAME app_cli_dnn
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dnn_test.sh
+          $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+set_tests_properties(app_cli_dnn PROPERTIES LABELS "app" TIMEOUT 300)
