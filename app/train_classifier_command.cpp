@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <filesystem>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -21,6 +22,8 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/common/version.hpp>
 #include <anchorlab/config/stage_params.hpp>
+#include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/pipeline/class_labels.hpp>
 #include <anchorlab/sim/scenario_variants.hpp>
 
 #include "app_options.hpp"
@@ -99,7 +102,8 @@ int trainClassifierCommand(const QStringList& arguments) {
   parser.setApplicationDescription(
       "Trains the feature classifier (a random forest over colour histogram and shape "
       "features) on labelled segments: simulated ones (every object at least 30 % visible in "
-      "every 5th frame of a scenario) and / or a segment directory (models/README.md). "
+      "every 5th frame of a scenario), a segment directory (models/README.md) and / or the "
+      "class labels of a label store. "
       "Evaluates it on a stratified 70/30 split and prints the held-out accuracy and the "
       "confusion matrix; --out saves the model trained on the 70 %.");
   parser.addHelpOption();
@@ -121,6 +125,10 @@ int trainClassifierCommand(const QStringList& arguments) {
                     "A directory of labelled segments (segments.csv + RGBA PNGs). May be "
                     "given more than once.",
                     "DIR"});
+  parser.addOption({"labels",
+                    "A label store whose class labels (segments a person named in the "
+                    "window) are training segments. May be given more than once.",
+                    "STORE"});
   parser.addOption({"seed", "Seed of the stratified 70/30 split (default 1).", "S", "1"});
   parser.addOption({"trees", "Trees in the random forest (default 60).", "N", "60"});
   parser.addOption({"masks",
@@ -141,9 +149,10 @@ int trainClassifierCommand(const QStringList& arguments) {
     return *exit;
   }
   try {
-    if (!parser.isSet("scenario") && !parser.isSet("segments")) {
+    if (!parser.isSet("scenario") && !parser.isSet("segments") && !parser.isSet("labels")) {
       throw InputError(
-          "give --scenario and / or --segments (see anchorlab train-classifier --help)");
+          "give --scenario, --segments and / or --labels (see anchorlab train-classifier "
+          "--help)");
     }
     // Loaded first, so a bad model is reported before segments are rendered.
     std::shared_ptr<const classification::FeatureClassifier> evaluated;
@@ -186,6 +195,20 @@ int trainClassifierCommand(const QStringList& arguments) {
       std::move(more.begin(), more.end(), std::back_inserter(segments));
       sources += (sources.empty() ? "" : ", ") + directory.toStdString();
     }
+    for (const QString& store_path : parser.values("labels")) {
+      const std::string path = store_path.toStdString();
+      if (!std::filesystem::is_regular_file(path)) {
+        throw InputError(path + ": no such label store");
+      }
+      auto more = pipeline::segmentsOfStore(learning::LabelStore::open(path));
+      std::printf("%-32s %6zu segments (class labels)\n", path.c_str(), more.size());
+      if (more.empty()) {
+        throw InputError(path + ": holds no class labels (set a segment's class in the "
+                                "window's annotation panel)");
+      }
+      std::move(more.begin(), more.end(), std::back_inserter(segments));
+      sources += (sources.empty() ? "" : ", ") + path + " (class labels)";
+    }
     const auto render_start = Clock::now();
     for (const sim::Scenario& scenario : scenarios) {
       for (int v = first_variant; v < first_variant + variants; ++v) {
@@ -209,55 +232,40 @@ int trainClassifierCommand(const QStringList& arguments) {
       return evaluateCommand(*evaluated, segments, sources,
                              parser.isSet("json") ? parser.value("json").toStdString() : "");
     }
-    const std::vector<std::string> labels = classification::labelsOf(segments);
-    if (labels.size() < 2) {
-      throw InputError(sources + ": segments of at least two labels are needed, got " +
-                       std::to_string(labels.size()));
-    }
     if (parser.isSet("export-segments")) {
       classification::writeSegmentDirectory(parser.value("export-segments").toStdString(),
                                             segments);
       std::printf("exported %zu segments to %s\n", segments.size(),
                   qPrintable(parser.value("export-segments")));
     }
-
-    const classification::StratifiedSplit split =
-        classification::stratifiedSplit(segments, 0.7, seed);
-    std::map<std::string, std::size_t> counts;
-    std::map<std::string, std::size_t> train_counts;
-    for (const LabelledSegment& segment : segments) {
-      ++counts[segment.label];
+    classification::HeldOutTraining trained;
+    try {
+      trained = classification::trainWithHeldOut(segments, 0.7, seed, forest);
+    } catch (const std::invalid_argument& invalid) {
+      throw InputError(sources + ": " + invalid.what());
     }
-    for (std::size_t index : split.train) {
-      ++train_counts[segments[index].label];
-    }
+    const std::vector<std::string>& labels = trained.labels;
+    const classification::StratifiedSplit& split = trained.split;
+    std::map<std::string, std::size_t>& counts = trained.counts;
+    const std::map<std::string, std::size_t>& train_counts = trained.train_counts;
     std::printf("\n%zu segments, %zu labels (", segments.size(), labels.size());
     for (std::size_t i = 0; i < labels.size(); ++i) {
       std::printf("%s%s %zu", i ? ", " : "", labels[i].c_str(), counts[labels[i]]);
     }
     std::printf("); stratified 70/30 split, seed %llu: %zu train, %zu test\n",
                 static_cast<unsigned long long>(seed), split.train.size(), split.test.size());
-
-    const auto train_start = Clock::now();
-    const auto classifier =
-        classification::trainFeatureClassifier(segments, split.train, labels, forest);
-    const double training_seconds = secondsSince(train_start);
-    const auto test_start = Clock::now();
-    const classification::ClassifierMetrics metrics =
-        classification::evaluateClassifier(*classifier, segments, split.test, labels);
-    const double classify_ms =
-        split.test.empty() ? 0.0 : secondsSince(test_start) * 1e3 / split.test.size();
+    const auto& classifier = trained.classifier;
+    const double training_seconds = trained.training_seconds;
+    const double classify_ms = trained.classify_ms;
+    const classification::ClassifierMetrics& metrics = trained.metrics;
     std::printf("random forest of %d trees trained in %.1f s\n", classifier->treeCount(),
                 training_seconds);
     std::printf("held-out accuracy %.4f (%zu test segments), %.3f ms per classify call\n",
                 metrics.accuracy, metrics.samples, classify_ms);
     printConfusion(labels, metrics);
     // The unknown class, calibrated on the same held-out segments.
-    classifier->setNovelty(
-        classification::fitNoveltyModel(*classifier, segments, split.train, split.test));
     const classification::NoveltyModel& novelty = classifier->novelty();
-    const classification::ClassifierMetrics with_unknown =
-        classification::evaluateClassifier(*classifier, segments, split.test, labels);
+    const classification::ClassifierMetrics& with_unknown = trained.with_unknown;
     std::printf("unknown (%s) when the distance to every label's segments exceeds %.3f or the "
                 "most likely label has less than %.3f, calibrated on %zu held-out segments: "
                 "held-out accuracy %.4f with it\n",

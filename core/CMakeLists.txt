@@ -97,6 +97,7 @@ add_library(anchorlab_core STATIC
   anchorlab/learning/label_store.cpp
   anchorlab/learning/label_store_schema.cpp
   anchorlab/learning/label_store_csv.cpp
+  anchorlab/learning/label_store_class_labels.cpp
   anchorlab/learning/oracle_labeller.cpp
   anchorlab/learning/decision_kind.cpp
   anchorlab/learning/mean_similarity_baseline.cpp
@@ -118,6 +119,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/builtin_sequence.cpp
   anchorlab/pipeline/frame_view.cpp
   anchorlab/pipeline/snapshot.cpp
+  anchorlab/pipeline/class_labels.cpp
   anchorlab/pipeline/replay_runner.cpp
   anchorlab/pipeline/sequence_source.cpp
   anchorlab/pipeline/scenario_source.cpp

@@ -76,17 +76,17 @@ check "labels opens a schema-1 store" [ $? -eq 0 ]
 check "migrated rows are of kind unknown" grep -qE "^unknown +1 +2 +1 +1$" "$work/old.out"
 check "migration sets schema 2" "$python" -c "
 import sqlite3; db = sqlite3.connect('$work/old.sqlite')
-assert db.execute(\"select value from meta where key='schema_version'\").fetchone()[0] == '2'
+assert db.execute(\"select value from meta where key='schema_version'\").fetchone()[0] == '3'
 assert db.execute('select kind from decisions').fetchone()[0] == 'unknown'
 "
 # A newer schema is refused with one line and left as it was.
 cp "$work/old.sqlite" "$work/newer.sqlite"
-"$python" -c "import sqlite3; db = sqlite3.connect('$work/newer.sqlite'); db.execute(\"update meta set value='3' where key='schema_version'\"); db.commit()"
+"$python" -c "import sqlite3; db = sqlite3.connect('$work/newer.sqlite'); db.execute(\"update meta set value='4' where key='schema_version'\"); db.commit()"
 cp "$work/newer.sqlite" "$work/newer.copy"
 "$anchorlab" labels "$work/newer.sqlite" >/dev/null 2>"$work/err"
 check "newer schema: exit 1" [ $? -eq 1 ]
 check "newer schema: one line naming it" one_line "$work/err"
-check "newer schema: says newer" contains "$work/err" "schema 3 is newer"
+check "newer schema: says newer" contains "$work/err" "schema 4 is newer"
 check "newer schema: untouched" cmp -s "$work/newer.sqlite" "$work/newer.copy"
 
 # CSV of older builds (no kind column) still imports; kinds survive a round trip.

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <numeric>
 #include <random>
@@ -177,6 +178,42 @@ ClassifierMetrics evaluateClassifier(const Classifier& classifier,
   }
   metrics.accuracy = indices.empty() ? 0.0 : static_cast<double>(right) / indices.size();
   return metrics;
+}
+
+HeldOutTraining trainWithHeldOut(const std::vector<LabelledSegment>& segments,
+                                 double train_fraction, std::uint64_t seed,
+                                 const ForestParams& params) {
+  using Clock = std::chrono::steady_clock;
+  HeldOutTraining result;
+  result.labels = labelsOf(segments);
+  if (result.labels.size() < 2) {
+    throw std::invalid_argument("segments of at least two labels are needed, got " +
+                                std::to_string(result.labels.size()));
+  }
+  result.split = stratifiedSplit(segments, train_fraction, seed);
+  if (result.split.test.empty()) {
+    throw std::invalid_argument(
+        "no segment is left to measure on: label each class at least twice");
+  }
+  for (const LabelledSegment& segment : segments) {
+    ++result.counts[segment.label];
+  }
+  for (std::size_t index : result.split.train) {
+    ++result.train_counts[segments[index].label];
+  }
+  const auto train_start = Clock::now();
+  result.classifier = trainFeatureClassifier(segments, result.split.train, result.labels, params);
+  result.training_seconds =
+      std::chrono::duration<double>(Clock::now() - train_start).count();
+  const auto test_start = Clock::now();
+  result.metrics = evaluateClassifier(*result.classifier, segments, result.split.test, result.labels);
+  result.classify_ms = std::chrono::duration<double, std::milli>(Clock::now() - test_start).count() /
+                       static_cast<double>(result.split.test.size());
+  result.classifier->setNovelty(
+      fitNoveltyModel(*result.classifier, segments, result.split.train, result.split.test));
+  result.with_unknown =
+      evaluateClassifier(*result.classifier, segments, result.split.test, result.labels);
+  return result;
 }
 
 }  // namespace anchorlab::classification

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,32 @@ NoveltyModel fitNoveltyModel(const FeatureClassifier& classifier,
                              const std::vector<LabelledSegment>& segments,
                              const std::vector<std::size_t>& train,
                              const std::vector<std::size_t>& held_out);
+
+/// A classifier trained on a stratified split and measured on the rest, with its unknown class
+/// calibrated on the same held-out segments: what `train-classifier` and the training dialog
+/// report.
+struct HeldOutTraining {
+  std::vector<std::string> labels;
+  StratifiedSplit split;
+  /// Segments per label, all and in the training part.
+  std::map<std::string, std::size_t> counts;
+  std::map<std::string, std::size_t> train_counts;
+  /// Trained on the training part, with its novelty model set.
+  std::shared_ptr<FeatureClassifier> classifier;
+  /// On the held-out part, without and with the unknown class.
+  ClassifierMetrics metrics;
+  ClassifierMetrics with_unknown;
+  double training_seconds = 0.0;
+  double classify_ms = 0.0;
+};
+
+/// Trains on `train_fraction` of each label's segments (stratifiedSplit with `seed`) and
+/// measures on the rest. Throws std::invalid_argument for fewer than two labels or no
+/// held-out segment (each label needs two segments for one to be held out), plus what
+/// trainFeatureClassifier and fitNoveltyModel throw.
+HeldOutTraining trainWithHeldOut(const std::vector<LabelledSegment>& segments,
+                                 double train_fraction, std::uint64_t seed,
+                                 const ForestParams& params);
 
 /// The most likely label of a distribution (the first of equals in label order), or "" when
 /// it is empty.

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -53,6 +54,38 @@ double readExtent(const std::string& text, const std::string& where, const char*
   return value;
 }
 
+// The patch and mask of an RGBA image whose alpha is the mask; `where` names it in errors.
+void patchFromImage(cv::Mat image, const std::string& where, LabelledSegment& segment) {
+  if (image.channels() != 4) {
+    throw InputError(where + ": has " + std::to_string(image.channels()) +
+                     " channels; a segment image is RGBA with the mask as alpha");
+  }
+  if (image.depth() == CV_16U) {
+    image.convertTo(image, CV_8U, 1.0 / 257.0);
+  } else if (image.depth() != CV_8U) {
+    throw InputError(where + ": expected 8- or 16-bit channels");
+  }
+  std::vector<cv::Mat> channels;
+  cv::split(image, channels);
+  segment.mask_patch = channels[3] > 0;
+  if (cv::countNonZero(segment.mask_patch) == 0) {
+    throw InputError(where + ": the mask (alpha) is empty");
+  }
+  cv::cvtColor(image, segment.bgr_patch, cv::COLOR_BGRA2BGR);
+}
+
+// The segment's patch as BGRA, alpha 255 on the mask.
+cv::Mat imageOf(const LabelledSegment& segment) {
+  cv::Mat bgra;
+  cv::cvtColor(segment.bgr_patch, bgra, cv::COLOR_BGR2BGRA);
+  std::vector<cv::Mat> channels;
+  cv::split(bgra, channels);
+  channels[3] = cv::Mat::zeros(segment.mask_patch.size(), CV_8U);
+  channels[3].setTo(255, segment.mask_patch);
+  cv::merge(channels, bgra);
+  return bgra;
+}
+
 // The segment of one index line; `where` is "DIR/segments.csv:LINE".
 LabelledSegment readSegment(const fs::path& directory, const std::vector<std::string>& fields,
                             const std::string& where) {
@@ -85,22 +118,7 @@ LabelledSegment readSegment(const fs::path& directory, const std::vector<std::st
   if (image.empty()) {
     throw InputError(image_path.string() + ": not a readable image");
   }
-  if (image.channels() != 4) {
-    throw InputError(image_path.string() + ": has " + std::to_string(image.channels()) +
-                     " channels; a segment image is RGBA with the mask as alpha");
-  }
-  if (image.depth() == CV_16U) {
-    image.convertTo(image, CV_8U, 1.0 / 257.0);
-  } else if (image.depth() != CV_8U) {
-    throw InputError(image_path.string() + ": expected 8- or 16-bit channels");
-  }
-  std::vector<cv::Mat> channels;
-  cv::split(image, channels);
-  segment.mask_patch = channels[3] > 0;
-  if (cv::countNonZero(segment.mask_patch) == 0) {
-    throw InputError(image_path.string() + ": the mask (alpha) is empty");
-  }
-  cv::cvtColor(image, segment.bgr_patch, cv::COLOR_BGRA2BGR);
+  patchFromImage(image, image_path.string(), segment);
   return segment;
 }
 
@@ -163,13 +181,7 @@ void writeSegmentDirectory(const std::string& directory,
       }
     }
     const std::string name = stem + "_" + std::to_string(number++) + ".png";
-    cv::Mat bgra;
-    cv::cvtColor(segment.bgr_patch, bgra, cv::COLOR_BGR2BGRA);
-    std::vector<cv::Mat> channels;
-    cv::split(bgra, channels);
-    channels[3] = cv::Mat::zeros(segment.mask_patch.size(), CV_8U);
-    channels[3].setTo(255, segment.mask_patch);
-    cv::merge(channels, bgra);
+    const cv::Mat bgra = imageOf(segment);
     bool written = false;
     try {
       written = cv::imwrite((dir / name).string(), bgra);
@@ -184,6 +196,34 @@ void writeSegmentDirectory(const std::string& directory,
           << "\n";
   }
   writeFileAtomically((dir / kSegmentIndexName).string(), index.str());
+}
+
+std::vector<std::uint8_t> encodeSegmentImage(const LabelledSegment& segment) {
+  if (segment.bgr_patch.empty() || segment.bgr_patch.type() != CV_8UC3 ||
+      segment.mask_patch.size() != segment.bgr_patch.size() ||
+      segment.mask_patch.type() != CV_8UC1) {
+    throw std::invalid_argument("encodeSegmentImage: " + segment.source +
+                                ": needs a CV_8UC3 patch and a CV_8UC1 mask of its size");
+  }
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", imageOf(segment), bytes)) {
+    throw std::runtime_error("encodeSegmentImage: " + segment.source + ": PNG encoding failed");
+  }
+  return bytes;
+}
+
+void decodeSegmentImage(const std::vector<std::uint8_t>& png, const std::string& where,
+                        LabelledSegment& segment) {
+  cv::Mat image;
+  try {
+    image = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(where + ": cannot decode the patch image (" + e.err + ")");
+  }
+  if (image.empty()) {
+    throw InputError(where + ": the patch is not a readable image");
+  }
+  patchFromImage(image, where, segment);
 }
 
 }  // namespace anchorlab::classification

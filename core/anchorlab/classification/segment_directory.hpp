@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,15 @@ std::vector<LabelledSegment> readSegmentDirectory(const std::string& directory);
 /// a label that the format cannot hold (empty, or with a comma, quote or line break).
 void writeSegmentDirectory(const std::string& directory,
                            const std::vector<LabelledSegment>& segments);
+
+/// The segment's patch as a PNG, RGBA with the mask as alpha (the format of a segment
+/// directory's images). Throws std::invalid_argument for a patch that is not CV_8UC3 with a
+/// CV_8UC1 mask of its size.
+std::vector<std::uint8_t> encodeSegmentImage(const LabelledSegment& segment);
+
+/// Sets `segment`'s patch and mask from such a PNG (8- or 16-bit RGBA). Throws InputError
+/// naming `where` for bytes that are not an image, an image without alpha or an empty mask.
+void decodeSegmentImage(const std::vector<std::uint8_t>& png, const std::string& where,
+                        LabelledSegment& segment);
 
 }  // namespace anchorlab::classification

@@ -9,6 +9,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/learning/label_store_class_labels.hpp>
 #include <anchorlab/learning/label_store_schema.hpp>
 #include <anchorlab/learning/sqlite_support.hpp>
 
@@ -158,6 +159,11 @@ struct LabelStore::Database {
 LabelStore::LabelStore(std::string path, std::unique_ptr<Database> database)
     : path_(std::move(path)), database_(std::move(database)) {}
 LabelStore::LabelStore(LabelStore&&) noexcept = default;
+
+sqlite3* LabelStore::handle() const {
+  return Database::of(database_);
+}
+
 LabelStore& LabelStore::operator=(LabelStore&&) noexcept = default;
 LabelStore::~LabelStore() = default;
 
@@ -334,11 +340,25 @@ std::size_t LabelStore::merge(const LabelStore& other) {
       throw InputError(other.path_ + ": " + invalid.what());
     }
   }
+  std::vector<ClassLabel> labels;
+  try {
+    labels = class_labels::readAll(source);
+    for (const ClassLabel& label : labels) {
+      class_labels::validate(label);
+    }
+  } catch (const SqliteFailure& failure) {
+    throw InputError(other.path_ + ": cannot read the class labels (" + failure.what() + ")");
+  } catch (const std::invalid_argument& invalid) {
+    throw InputError(other.path_ + ": " + invalid.what());
+  }
   try {
     Transaction transaction(db);
     DecisionWriter writer(db);
     for (const Copied& copied : decisions) {
       writer.write(copied.decision, copied.created);
+    }
+    for (const ClassLabel& label : labels) {
+      class_labels::write(db, label, label.created);
     }
     transaction.commit();
   } catch (const SqliteFailure& failure) {

@@ -56,6 +56,24 @@ CREATE TABLE labels (
 CREATE UNIQUE INDEX labels_one_match ON labels (decision_id) WHERE label = 1;
 )sql";
 
+// Schema 3: what a person said a segment is. The patch is a PNG (RGBA, the mask as alpha) of
+// the segment's bounding box, so the store alone is enough to train a classifier.
+constexpr const char* kClassLabelsSql = R"sql(
+CREATE TABLE class_labels (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  annotator TEXT NOT NULL,
+  session TEXT NOT NULL,
+  frame_time_s REAL NOT NULL,
+  percept_id TEXT NOT NULL,
+  label TEXT NOT NULL CHECK (length(label) > 0),
+  size_x_m REAL NOT NULL,
+  size_y_m REAL NOT NULL,
+  size_z_m REAL NOT NULL,
+  patch_png BLOB NOT NULL,
+  created TEXT NOT NULL
+);
+)sql";
+
 std::int64_t schemaObjectCount(sqlite3* db) {
   Statement count(db, "SELECT count(*) FROM sqlite_master");
   count.step();
@@ -109,6 +127,7 @@ bool createSchema(sqlite3* db) {
     return false;
   }
   exec(db, kSchemaSql);
+  exec(db, kClassLabelsSql);
   Statement meta(db, "INSERT INTO meta (key, value) VALUES (?1, ?2)");
   meta.bind(1, std::string("schema_version"));
   meta.bind(2, std::to_string(LabelStore::kSchemaVersion));
@@ -173,9 +192,13 @@ void migrate(sqlite3* db, const std::string& path) {
   if (version >= LabelStore::kSchemaVersion) {
     return;
   }
-  if (version == 1) {
+  if (version <= 1) {
     // Schema 2: the decision's kind; the decisions of before did not know theirs.
     exec(db, "ALTER TABLE decisions ADD COLUMN kind TEXT NOT NULL DEFAULT 'unknown'");
+  }
+  if (version <= 2) {
+    // Schema 3: class labels, none before.
+    exec(db, kClassLabelsSql);
   }
   Statement set(db, "UPDATE meta SET value = ?1 WHERE key = 'schema_version'");
   set.bind(1, std::to_string(LabelStore::kSchemaVersion));

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <sqlite3.h>
 
@@ -48,6 +49,9 @@ class Statement {
                               SQLITE_UTF8));
   }
   void bindNull(int index) { check(sqlite3_bind_null(statement_, index)); }
+  void bindBlob(int index, const std::vector<std::uint8_t>& bytes) {
+    check(sqlite3_bind_blob64(statement_, index, bytes.data(), bytes.size(), SQLITE_TRANSIENT));
+  }
 
   /// True when a row is ready, false when the statement is done.
   bool step() {
@@ -67,6 +71,12 @@ class Statement {
 
   std::int64_t integer(int column) const { return sqlite3_column_int64(statement_, column); }
   double real(int column) const { return sqlite3_column_double(statement_, column); }
+  std::vector<std::uint8_t> blob(int column) const {
+    const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(statement_, column));
+    const auto size = static_cast<std::size_t>(sqlite3_column_bytes(statement_, column));
+    return data != nullptr ? std::vector<std::uint8_t>(data, data + size)
+                           : std::vector<std::uint8_t>();
+  }
   std::string text(int column) const {
     const auto* data = reinterpret_cast<const char*>(sqlite3_column_text(statement_, column));
     return data != nullptr

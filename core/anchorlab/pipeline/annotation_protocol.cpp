@@ -146,19 +146,20 @@ AnnotationReply AnnotationServer::handle(const AnnotationRequest& request,
       if (!session_.hasFrame()) {
         throw std::invalid_argument("no frame processed yet");
       }
-      if (session_.frame() != request.frame) {
-        // The monitor asked about a frame the system has gone past: only the newest can be
-        // re-decided.
-        throw std::invalid_argument("the frame moved on to " +
+      if (!session_.canAnnotate(request.frame)) {
+        // The monitor asked about a frame the node no longer keeps.
+        throw std::invalid_argument("frame " + std::to_string(request.frame + 1) +
+                                    " is no longer kept (the newest is " +
                                     std::to_string(session_.frame() + 1) +
-                                    "; freeze first and choose the segment again");
+                                    "); choose the segment in a later frame");
       }
       if (request.op == "candidates") {
-        reply.candidates = session_.candidates(
-            request.percept, std::max<std::size_t>(1, request.count), request.window_k_s);
+        reply.candidates =
+            session_.candidatesAt(request.frame, request.percept,
+                                  std::max<std::size_t>(1, request.count), request.window_k_s);
       } else {
-        reply.snapshot =
-            session_.decide(system, request.percept, request.shown, request.chosen, request.k_s);
+        reply.snapshot = session_.decideAt(system, request.frame, request.percept, request.shown,
+                                           request.chosen, request.k_s);
         reply.changed = true;
         reply.labels = *session_.newestLabels();
       }

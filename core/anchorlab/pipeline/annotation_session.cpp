@@ -13,7 +13,12 @@ AnnotationSession::AnnotationSession(learning::LabelStore store, Params params)
 AnnotationSession::AnnotationSession(Params params) : params_(std::move(params)) {}
 
 const learning::Decision* AnnotationSession::newestLabels() const {
-  return done_.empty() ? nullptr : &done_.back().labels;
+  for (auto made = done_.rbegin(); made != done_.rend(); ++made) {
+    if (!made->class_label) {
+      return &made->labels;
+    }
+  }
+  return nullptr;
 }
 
 const learning::LabelStore& AnnotationSession::store() const {
@@ -34,6 +39,14 @@ void AnnotationSession::beforeFrame(const anchoring::AnchoringSystem& system) {
 void AnnotationSession::afterFrame(std::vector<anchoring::Percept> percepts,
                                    anchoring::FrameDecision decision,
                                    std::shared_ptr<const Snapshot> snapshot) {
+  if (hasFrame() && (!snapshot || snapshot->frame > snapshot_->frame)) {
+    past_.push_back(keepFrame());
+    while (past_.size() > kPastFrames) {
+      past_.pop_front();
+    }
+  } else if (hasFrame()) {
+    past_.clear();  // the frames went back: a restart
+  }
   before_ = std::move(next_before_);
   next_before_.reset();
   percepts_ = std::move(percepts);
@@ -46,6 +59,7 @@ void AnnotationSession::clearFrame() {
   next_before_.reset();
   percepts_.clear();
   snapshot_.reset();
+  past_.clear();
   // No frame of a later run is the frame these decisions were about.
   for (std::vector<Made>* decisions : {&done_, &undone_}) {
     for (Made& made : *decisions) {
@@ -67,6 +81,61 @@ std::size_t AnnotationSession::perceptIndex(const std::string& percept_id) const
   throw std::invalid_argument("no percept '" + percept_id + "' in the frame");
 }
 
+AnnotationSession::PastFrame AnnotationSession::keepFrame() const {
+  PastFrame kept;
+  kept.frame = snapshot_->frame;
+  kept.time_s = snapshot_->time_s;
+  for (const anchoring::Percept& percept : percepts_) {
+    kept.percept_ids.push_back(percept.id);
+    kept.candidates.push_back(
+        before_->bestCandidates(percept, snapshot_->time_s, kPastCandidates, std::nullopt));
+    std::vector<double> seen;
+    for (const anchoring::Candidate& candidate : kept.candidates.back()) {
+      const anchoring::Anchor* anchor = before_->world().find(candidate.anchor_id);
+      seen.push_back(anchor ? anchor->last_observed_s : 0.0);
+    }
+    kept.last_seen_s.push_back(std::move(seen));
+  }
+  return kept;
+}
+
+const AnnotationSession::PastFrame* AnnotationSession::pastFrame(std::size_t frame) const {
+  const auto found = std::lower_bound(
+      past_.begin(), past_.end(), frame,
+      [](const PastFrame& kept, std::size_t wanted) { return kept.frame < wanted; });
+  return found != past_.end() && found->frame == frame ? &*found : nullptr;
+}
+
+bool AnnotationSession::canAnnotate(std::size_t frame) const {
+  return hasFrame() && (frame == this->frame() || pastFrame(frame) != nullptr);
+}
+
+std::vector<anchoring::Candidate> AnnotationSession::candidatesAt(
+    std::size_t frame, const std::string& percept_id, std::size_t count,
+    std::optional<double> window_k_s) const {
+  if (hasFrame() && frame == this->frame()) {
+    return candidates(percept_id, count, window_k_s);
+  }
+  const PastFrame* kept = pastFrame(frame);
+  if (!kept) {
+    throw std::invalid_argument("frame " + std::to_string(frame + 1) +
+                                " is no longer kept for annotation");
+  }
+  const auto percept = std::find(kept->percept_ids.begin(), kept->percept_ids.end(), percept_id);
+  if (percept == kept->percept_ids.end()) {
+    throw std::invalid_argument("no percept '" + percept_id + "' in frame " +
+                                std::to_string(frame + 1));
+  }
+  const auto index = static_cast<std::size_t>(percept - kept->percept_ids.begin());
+  std::vector<anchoring::Candidate> result;
+  for (std::size_t i = 0; i < kept->candidates[index].size() && result.size() < count; ++i) {
+    if (!window_k_s || kept->last_seen_s[index][i] >= kept->time_s - *window_k_s) {
+      result.push_back(kept->candidates[index][i]);
+    }
+  }
+  return result;
+}
+
 std::vector<anchoring::Candidate> AnnotationSession::candidates(
     const std::string& percept_id, std::size_t count, std::optional<double> window_k_s) const {
   if (!hasFrame()) {
@@ -84,18 +153,46 @@ std::shared_ptr<const Snapshot> AnnotationSession::decide(
     throw std::invalid_argument("no frame to annotate");
   }
   perceptIndex(percept_id);  // throws for an unknown percept
+  record(frame(), snapshot_->time_s, percept_id, shown, chosen, k_s);
+  return recommit(system);
+}
+
+std::shared_ptr<const Snapshot> AnnotationSession::decideAt(
+    anchoring::AnchoringSystem& system, std::size_t frame, const std::string& percept_id,
+    const std::vector<anchoring::Candidate>& shown, const std::optional<std::string>& chosen,
+    double k_s) {
+  if (hasFrame() && frame == this->frame()) {
+    return decide(system, percept_id, shown, chosen, k_s);
+  }
+  const PastFrame* kept = pastFrame(frame);
+  if (!kept) {
+    throw std::invalid_argument("frame " + std::to_string(frame + 1) +
+                                " is no longer kept for annotation");
+  }
+  if (std::find(kept->percept_ids.begin(), kept->percept_ids.end(), percept_id) ==
+      kept->percept_ids.end()) {
+    throw std::invalid_argument("no percept '" + percept_id + "' in frame " +
+                                std::to_string(frame + 1));
+  }
+  record(frame, kept->time_s, percept_id, shown, chosen, k_s);
+  return nullptr;
+}
+
+void AnnotationSession::record(std::size_t frame, double time_s, const std::string& percept_id,
+                               const std::vector<anchoring::Candidate>& shown,
+                               const std::optional<std::string>& chosen, double k_s) {
   if (chosen && std::none_of(shown.begin(), shown.end(), [&](const anchoring::Candidate& c) {
         return c.anchor_id == *chosen;
       })) {
     throw std::invalid_argument("'" + *chosen + "' is not among the candidates shown");
   }
   Made made;
-  made.frame = frame();
+  made.frame = frame;
   made.percept_id = percept_id;
   made.chosen = chosen;
   made.labels.annotator = params_.annotator;
   made.labels.session = params_.session;
-  made.labels.frame_time_s = snapshot_->time_s;
+  made.labels.frame_time_s = time_s;
   made.labels.percept_id = percept_id;
   made.labels.k_s = k_s;
   for (const anchoring::Candidate& candidate : shown) {
@@ -108,7 +205,32 @@ std::shared_ptr<const Snapshot> AnnotationSession::decide(
   }
   done_.push_back(std::move(made));
   undone_.clear();
-  return recommit(system);
+}
+
+std::int64_t AnnotationSession::labelClass(learning::ClassLabel label) {
+  if (!store_) {
+    throw std::logic_error("class labels need a label store");
+  }
+  label.annotator = params_.annotator;
+  label.session = params_.session;
+  Made made;
+  made.frame = std::numeric_limits<std::size_t>::max();  // never re-decides a frame
+  made.percept_id = label.percept_id;
+  made.decision_id = store_->addClassLabel(label);
+  made.class_label = std::move(label);
+  done_.push_back(std::move(made));
+  undone_.clear();
+  return done_.back().decision_id;
+}
+
+void AnnotationSession::store(Made& made) {
+  if (!store_) {
+    made.decision_id = 0;
+  } else if (made.class_label) {
+    made.decision_id = store_->addClassLabel(*made.class_label);
+  } else {
+    made.decision_id = made.labels.candidates.empty() ? 0 : store_->addDecision(made.labels);
+  }
 }
 
 AnnotationSession::Change AnnotationSession::undo(anchoring::AnchoringSystem& system) {
@@ -118,7 +240,11 @@ AnnotationSession::Change AnnotationSession::undo(anchoring::AnchoringSystem& sy
   }
   Made made = done_.back();
   if (made.decision_id != 0 && store_) {
-    store_->removeDecision(made.decision_id);
+    if (made.class_label) {
+      store_->removeClassLabel(made.decision_id);
+    } else {
+      store_->removeDecision(made.decision_id);
+    }
   }
   done_.pop_back();
   undone_.push_back(made);
@@ -135,8 +261,7 @@ AnnotationSession::Change AnnotationSession::redo(anchoring::AnchoringSystem& sy
     return change;
   }
   Made made = undone_.back();
-  made.decision_id =
-      made.labels.candidates.empty() || !store_ ? 0 : store_->addDecision(made.labels);
+  store(made);
   undone_.pop_back();
   done_.push_back(made);
   change.done = true;
@@ -150,6 +275,10 @@ AnnotationSession::Counts AnnotationSession::counts() const {
   Counts counts;
   counts.decisions = done_.size();
   for (const Made& made : done_) {
+    if (made.class_label) {
+      ++counts.class_labels;
+      --counts.decisions;
+    }
     for (const learning::Decision::Candidate& candidate : made.labels.candidates) {
       ++counts.labels;
       ++(candidate.label == 1 ? counts.matches : counts.non_matches);

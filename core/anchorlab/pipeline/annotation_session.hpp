@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,11 +14,15 @@
 
 namespace anchorlab::pipeline {
 
-/// A person's acquire / re-acquire decisions on the newest frame (the paper's Fig. 3): the
-/// frame's percepts and the system as it was before the frame are kept, so a decision can
-/// re-decide the frame — the chosen anchor re-acquired, or a new object acquired — and be undone.
-/// Every decision goes to the label store in one transaction as it is made, so a killed process
-/// keeps all of them.
+/// A person's acquire / re-acquire decisions (the paper's Fig. 3) and class labels. On the
+/// newest frame, the frame's percepts and the system as it was before the frame are kept, so a
+/// decision re-decides the frame — the chosen anchor re-acquired, or a new object acquired —
+/// and can be undone. For the `kPastFrames` frames before it, each percept's best
+/// `kPastCandidates` anchors are kept with the similarities they had then, so a decision about
+/// a frame seen a moment ago is stored with that frame's similarities; it does not re-decide
+/// the anchors of the frames since (it corrects the matcher once retrained). Every decision
+/// goes to the label store in one transaction as it is made, so a killed process keeps all of
+/// them.
 ///
 /// Not thread-safe: the thread that runs the anchoring system only.
 class AnnotationSession {
@@ -34,6 +39,8 @@ class AnnotationSession {
     std::size_t labels = 0;
     std::size_t matches = 0;
     std::size_t non_matches = 0;
+    /// Class labels given ("this is a mug").
+    std::size_t class_labels = 0;
   };
 
   /// What an undo or redo did.
@@ -44,6 +51,11 @@ class AnnotationSession {
     /// False when there was nothing to undo or redo.
     bool done = false;
   };
+
+  /// Frames before the newest whose candidates are kept for annotation.
+  static constexpr std::size_t kPastFrames = 3000;
+  /// Candidates kept per percept of such a frame (the window's number keys choose 1–9).
+  static constexpr std::size_t kPastCandidates = 9;
 
   AnnotationSession(learning::LabelStore store, Params params);
   /// A session without a store: the labels of each decision are only kept (newestLabels()),
@@ -64,12 +76,20 @@ class AnnotationSession {
   bool hasFrame() const { return before_ && snapshot_; }
   /// Index of that frame.
   std::size_t frame() const;
+  /// Whether `frame` can be annotated: the newest frame, or one of the kept frames before it.
+  bool canAnnotate(std::size_t frame) const;
 
   /// The best `count` anchors for `percept_id` of the frame, as the system was before it, best
   /// score first; with `window_k_s`, only anchors last seen within [t − k, t]. Throws
   /// std::invalid_argument for an unknown percept or no frame.
   std::vector<anchoring::Candidate> candidates(const std::string& percept_id, std::size_t count,
                                                std::optional<double> window_k_s) const;
+  /// As candidates(), for `frame`: the newest, or a kept earlier one (then at most
+  /// kPastCandidates, as the system scored them at that frame). Throws std::invalid_argument
+  /// for a frame not kept or an unknown percept.
+  std::vector<anchoring::Candidate> candidatesAt(std::size_t frame, const std::string& percept_id,
+                                                 std::size_t count,
+                                                 std::optional<double> window_k_s) const;
 
   /// Decides `percept_id`: the pair with `chosen` labelled 1 and every other `shown` candidate
   /// 0 (`chosen` null: a new object, all 0; `chosen` must be among `shown`), stored in one
@@ -82,8 +102,21 @@ class AnnotationSession {
                                          const std::string& percept_id,
                                          const std::vector<anchoring::Candidate>& shown,
                                          const std::optional<std::string>& chosen, double k_s);
-  /// Removes the newest decision's labels from the store and, when it is of the newest frame,
-  /// reverts its anchoring action.
+  /// Stores `label` (a percept's class, "this is a mug", of the newest frame or any frame
+  /// still in the history) in one transaction, under this session's annotator and session,
+  /// and returns its id. Class labels train the classifier; the anchors are not renamed. Undo
+  /// and redo treat it like a decision. Throws std::logic_error for a session without a store,
+  /// std::invalid_argument for a label the store refuses, InputError when the write fails.
+  std::int64_t labelClass(learning::ClassLabel label);
+  /// As decide(), for `frame`. The newest frame is re-decided (its snapshot returned); for an
+  /// earlier kept frame only the labels are stored, with that frame's time and similarities,
+  /// and null is returned: the anchors of the frames since keep their decisions.
+  std::shared_ptr<const Snapshot> decideAt(anchoring::AnchoringSystem& system, std::size_t frame,
+                                           const std::string& percept_id,
+                                           const std::vector<anchoring::Candidate>& shown,
+                                           const std::optional<std::string>& chosen, double k_s);
+  /// Removes the newest decision's labels (or class label) from the store and, when it is of
+  /// the newest frame, reverts its anchoring action.
   Change undo(anchoring::AnchoringSystem& system);
   /// Stores the newest undone decision again (a new decision id) and re-applies it.
   Change redo(anchoring::AnchoringSystem& system);
@@ -107,9 +140,30 @@ class AnnotationSession {
     std::string percept_id;
     std::optional<std::string> chosen;
     learning::Decision labels;
+    /// Set for a class label (then `labels` is empty and `decision_id` is its id).
+    std::optional<learning::ClassLabel> class_label;
+  };
+  /// Stores `made` again (a redo) under a new id.
+  void store(Made& made);
+
+  /// What is kept of a frame before the newest: per percept, its best candidates then and
+  /// when each candidate anchor had last been seen.
+  struct PastFrame {
+    std::size_t frame = 0;
+    double time_s = 0.0;
+    std::vector<std::string> percept_ids;
+    std::vector<std::vector<anchoring::Candidate>> candidates;
+    std::vector<std::vector<double>> last_seen_s;
   };
 
   std::size_t perceptIndex(const std::string& percept_id) const;
+  const PastFrame* pastFrame(std::size_t frame) const;
+  /// The newest frame's candidates, kept as a past frame once the next frame arrives.
+  PastFrame keepFrame() const;
+  /// Validates `chosen` against `shown`, stores the labels and records the decision.
+  void record(std::size_t frame, double time_s, const std::string& percept_id,
+              const std::vector<anchoring::Candidate>& shown,
+              const std::optional<std::string>& chosen, double k_s);
   /// Puts `system` back before the frame and commits it with the current annotations.
   std::shared_ptr<const Snapshot> recommit(anchoring::AnchoringSystem& system) const;
 
@@ -120,6 +174,8 @@ class AnnotationSession {
   std::vector<anchoring::Percept> percepts_;
   anchoring::FrameDecision automatic_;
   std::shared_ptr<const Snapshot> snapshot_;
+  /// Earlier frames, oldest first, at most kPastFrames.
+  std::deque<PastFrame> past_;
   /// Decisions made (newest last) and undone (newest undone last).
   std::vector<Made> done_;
   std::vector<Made> undone_;

@@ -71,6 +71,7 @@ void addOutline(FrameView& view, const std::string& percept_id, const cv::Mat& m
     cv::Mat binary = mask != 0;
     cv::findContours(binary, outline.contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     outline.box = cv::boundingRect(binary);
+    outline.mask = binary(outline.box).clone();
   }
   view.outlines.push_back(std::move(outline));
 }

@@ -28,6 +28,9 @@ struct PerceptOutline {
   std::vector<std::vector<cv::Point>> contours;
   /// Bounding box of the mask, pixels.
   cv::Rect box;
+  /// The mask inside `box`, CV_8UC1, 255 on the percept (what a class label is made from);
+  /// empty when the view came without it (a snapshot from another process).
+  cv::Mat mask;
 };
 
 /// The workspace found from the data (perception::SupportSurface) as views and the report

@@ -13,7 +13,8 @@ Snapshot makeSnapshot(const anchoring::AnchoringSystem& system,
   snapshot.matcher = system.matcher().description();
   for (std::size_t i = 0; i < percepts.size(); ++i) {
     snapshot.percepts.push_back({percepts[i].id, percepts[i].truth_id,
-                                 decision.anchor_of_percept[i], decision.events[i].action});
+                                 decision.anchor_of_percept[i], decision.events[i].action,
+                                 percepts[i].size_m});
   }
   for (const anchoring::Anchor& anchor : system.world().anchors()) {
     AnchorSummary summary;

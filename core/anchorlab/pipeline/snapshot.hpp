@@ -42,6 +42,8 @@ struct PerceptOutcome {
   std::optional<std::string> truth_id;
   std::string anchor_id;
   anchoring::AnchoringAction action = anchoring::AnchoringAction::kAcquire;
+  /// The percept's 3-D box extents, metres (zero when the snapshot came without them).
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
 };
 
 /// Everything views need of one frame. Immutable once made; shared between threads as

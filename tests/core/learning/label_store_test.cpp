@@ -7,7 +7,7 @@ using namespace test;
 
 TEST_F(LabelStoreTest, CreatesTheSchema) {
   const std::string file = makeStore("new.sqlite", 0);
-  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "3");
   EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'application'"),
             "anchorlab-labels");
   EXPECT_EQ(queryText(file, "PRAGMA journal_mode"), "wal");
@@ -355,14 +355,14 @@ TEST_F(LabelStoreTest, SchemaOneIsMigratedInPlaceKeepingItsRows) {
     EXPECT_EQ(store.addDecision(decision), 3);
     EXPECT_EQ(store.rows().back().kind, "twins");
   }
-  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "3");
   EXPECT_EQ(queryText(file, "SELECT group_concat(kind, ',') FROM decisions"),
             "unknown,unknown,twins");
   EXPECT_EQ(queryText(file, "SELECT created FROM decisions WHERE id = 2"),
             "2026-01-01T00:00:01.000Z");
   // Opening the migrated store again changes nothing.
   EXPECT_EQ(LabelStore::open(file).decisionCount(), 3u);
-  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(queryText(file, "SELECT value FROM meta WHERE key = 'schema_version'"), "3");
 }
 
 TEST_F(LabelStoreTest, AFailedMigrationLeavesTheOldSchema) {
@@ -428,10 +428,10 @@ TEST_F(LabelStoreTest, CorruptFilesAreRefusedAndLeftAlone) {
 
 TEST_F(LabelStoreTest, NewerSchemaIsRefusedAndLeftAlone) {
   const std::string file = makeStore("newer.sqlite", 3);
-  execSql(file, "UPDATE meta SET value = '3' WHERE key = 'schema_version'");
+  execSql(file, "UPDATE meta SET value = '4' WHERE key = 'schema_version'");
   const std::string bytes = readBytes(file);
   EXPECT_EQ(errorOf([&] { LabelStore::open(file); }),
-            file + ": label store schema 3 is newer than this anchorlab (2); nothing was changed");
+            file + ": label store schema 4 is newer than this anchorlab (3); nothing was changed");
   EXPECT_EQ(readBytes(file), bytes);
 }
 

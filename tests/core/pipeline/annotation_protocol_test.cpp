@@ -197,16 +197,20 @@ TEST_F(AnnotationProtocolTest, CandidatesDecideUndoRedoTravelAsJson) {
   EXPECT_FALSE(ask(server, system, request).changed);
 }
 
-TEST_F(AnnotationProtocolTest, AnOldFrameOrUnknownPerceptIsAClearRefusal) {
+TEST_F(AnnotationProtocolTest, AFrameNotKeptOrUnknownPerceptIsAClearRefusal) {
   play(cup(0.0, 0.0), 0.0);
   play(cup(0.1, 0.01), 0.1);
   AnnotationRequest request;
   request.op = "candidates";
-  request.frame = 0;
+  request.frame = 0;  // an earlier frame is kept: its (no) candidates
   request.percept = "p0";
   AnnotationReply reply = ask(server, system, request);
+  EXPECT_TRUE(reply.ok) << reply.error;
+  EXPECT_TRUE(reply.candidates.empty());
+  request.frame = 7;
+  reply = ask(server, system, request);
   EXPECT_FALSE(reply.ok);
-  EXPECT_NE(reply.error.find("moved on"), std::string::npos);
+  EXPECT_NE(reply.error.find("frame 8 is no longer kept"), std::string::npos) << reply.error;
   request.frame = 1;
   request.percept = "p9";
   reply = ask(server, system, request);

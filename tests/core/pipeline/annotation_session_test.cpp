@@ -166,5 +166,108 @@ TEST_F(AnnotationSessionTest, TheFirstObjectHasNoCandidatesAndNoLabels) {
   EXPECT_EQ(session->counts().labels, 0u);
 }
 
+TEST_F(AnnotationSessionTest, AnEarlierFrameIsLabelledWithItsOwnSimilarities) {
+  play(cups(0.0, 0.0), 0.0);
+  const auto second = play(cups(0.5, 0.05), 0.5);
+  const auto then = session->candidates("p0", 3, std::nullopt);
+  ASSERT_EQ(then.size(), 1u);
+  // Two frames later the cup has moved on: its similarities to cup-1 are others now.
+  play(cups(1.0, 0.1), 1.0);
+  const auto newest = play(cups(1.5, 0.4), 1.5);
+  ASSERT_TRUE(session->canAnnotate(second->frame));
+  const auto kept = session->candidatesAt(second->frame, "p0", 3, std::nullopt);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].anchor_id, then[0].anchor_id);
+  EXPECT_EQ(kept[0].similarities, then[0].similarities);
+  EXPECT_EQ(kept[0].score, then[0].score);
+  EXPECT_NE(session->candidates("p0", 3, std::nullopt)[0].similarities, then[0].similarities);
+  // A window shorter than the time since cup-1 was seen then (0.5 s) leaves no candidate.
+  EXPECT_TRUE(session->candidatesAt(second->frame, "p0", 3, 0.2).empty());
+
+  // "It was a new object": the labels of frame 2, nothing re-decided.
+  EXPECT_EQ(session->decideAt(system, second->frame, "p0", kept, std::nullopt, 5.0), nullptr);
+  const std::vector<learning::LabelRow> rows = session->store().rows();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].frame_time_s, 0.5);
+  EXPECT_EQ(rows[0].similarities, then[0].similarities);
+  EXPECT_EQ(rows[0].label, 0);
+  ASSERT_EQ(system.world().anchors().size(), 1u);
+  EXPECT_EQ(session->frame(), newest->frame);
+
+  // Undo takes the labels back and leaves the anchors alone.
+  const AnnotationSession::Change undone = session->undo(system);
+  EXPECT_TRUE(undone.done);
+  EXPECT_EQ(undone.snapshot, nullptr);
+  EXPECT_EQ(session->store().rowCount(), 0u);
+  EXPECT_TRUE(session->redo(system).done);
+  EXPECT_EQ(session->store().rows()[0].similarities, then[0].similarities);
+
+  // The newest frame still re-decides as before.
+  const auto redecided = session->decideAt(system, newest->frame, "p0",
+                                           session->candidates("p0", 3, std::nullopt),
+                                           std::nullopt, 5.0);
+  ASSERT_NE(redecided, nullptr);
+  EXPECT_EQ(redecided->percepts[0].anchor_id, "cup-2");
+}
+
+TEST_F(AnnotationSessionTest, FramesNotKeptAreRefused) {
+  play(cups(0.0, 0.0), 0.0);
+  const auto first = play(cups(0.5, 0.05), 0.5);
+  EXPECT_FALSE(session->canAnnotate(first->frame + 5));
+  EXPECT_THROW(session->candidatesAt(first->frame + 5, "p0", 3, std::nullopt),
+               std::invalid_argument);
+  play(cups(1.0, 0.1), 1.0);
+  EXPECT_THROW(session->candidatesAt(first->frame, "p9", 3, std::nullopt), std::invalid_argument);
+  EXPECT_THROW(session->decideAt(system, first->frame, "p0", {}, std::string("cup-1"), 5.0),
+               std::invalid_argument);  // not among the candidates shown
+  // A restart (frames going back) forgets the frames kept.
+  AnchoringSystem fresh({}, std::make_shared<anchoring::RuleMatcher>());
+  system = fresh;
+  play(cups(0.0, 0.0), 0.0);
+  EXPECT_FALSE(session->canAnnotate(first->frame));
+  EXPECT_EQ(session->store().rowCount(), 0u);
+}
+
+TEST_F(AnnotationSessionTest, ClassLabelsAreStoredAndUndoneLikeDecisions) {
+  play(cups(0.0, 0.0), 0.0);
+  play(cups(0.5, 0.05), 0.5);
+  const auto candidates = session->candidates("p0", 3, std::nullopt);
+  session->decide(system, "p0", candidates, std::string("cup-1"), 5.0);
+  learning::ClassLabel mug;
+  mug.percept_id = "p0";
+  mug.frame_time_s = 0.5;
+  mug.label = "mug";
+  mug.size_m = {0.08, 0.08, 0.1};
+  mug.patch_png = {1, 2, 3};
+  mug.annotator = "someone else";  // the session's annotator is written
+  const std::int64_t id = session->labelClass(mug);
+  ASSERT_EQ(session->store().classLabelCount(), 1u);
+  EXPECT_EQ(session->store().classLabels()[0].id, id);
+  EXPECT_EQ(session->store().classLabels()[0].annotator, "ada");
+  EXPECT_EQ(session->store().classLabels()[0].session, "test session");
+  EXPECT_EQ(session->counts().decisions, 1u);
+  EXPECT_EQ(session->counts().class_labels, 1u);
+  // The newest match labels are still the decision's (what the node's monitor mirrors).
+  ASSERT_NE(session->newestLabels(), nullptr);
+  EXPECT_EQ(session->newestLabels()->percept_id, "p0");
+
+  // Undo takes the class label first, then the decision.
+  const AnnotationSession::Change first = session->undo(system);
+  EXPECT_TRUE(first.done);
+  EXPECT_EQ(first.snapshot, nullptr);  // nothing to re-decide
+  EXPECT_EQ(session->store().classLabelCount(), 0u);
+  EXPECT_EQ(session->store().decisionCount(), 1u);
+  EXPECT_NE(session->undo(system).snapshot, nullptr);
+  EXPECT_EQ(session->store().decisionCount(), 0u);
+  session->redo(system);
+  session->redo(system);
+  EXPECT_EQ(session->store().classLabelCount(), 1u);
+  EXPECT_EQ(session->store().classLabels()[0].label, "mug");
+  EXPECT_EQ(session->counts().class_labels, 1u);
+
+  AnnotationSession storeless(AnnotationSession::Params{});
+  EXPECT_THROW(storeless.labelClass(mug), std::logic_error);
+}
+
 }  // namespace
 }  // namespace anchorlab::pipeline
