@@ -28,6 +28,7 @@ add_executable(anchorlab_core_tests
   pipeline/matcher_choice_test.cpp
   pipeline/annotation_session_test.cpp
   pipeline/annotation_protocol_test.cpp
+  pipeline/class_labels_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp
@@ -64,7 +65,8 @@ add_executable(anchorlab_cloud_tests
   cloud/pcd_sequence_kill_test.cpp
   cloud/organized_segmenter_test.cpp
   cloud/perception_pipeline_test.cpp
-  cloud/workspace_test.cpp)
+  cloud/workspace_test.cpp
+  cloud/own_classes_test.cpp)
 target_link_libraries(anchorlab_cloud_tests PRIVATE anchorlab_cloud GTest::gtest_main anchorlab_warnings)
 # The real Kinect frame is read from tests/data (a copy of the project's shared data).
 target_compile_definitions(anchorlab_cloud_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
