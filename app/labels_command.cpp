@@ -71,6 +71,12 @@ void printSummary(const learning::LabelStore& store) {
     std::printf("%-20s %10zu %8zu %7zu %9zu\n", name.c_str(), counts.decisions, counts.labels,
                 counts.matches, counts.labels - counts.matches);
   }
+  // What people said segments are, for train-classifier --labels.
+  std::map<std::string, std::size_t> classes;
+  for (const learning::ClassLabel& label : store.classLabels()) {
+    ++classes[label.label];
+  }
+  std::printf("class labels: %zu (%s)\n", store.classLabelCount(), countsByName(classes).c_str());
 }
 
 }  // namespace

@@ -68,3 +68,8 @@ add_test(NAME app_cli_dnn
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_dnn_test.sh
           $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
 set_tests_properties(app_cli_dnn PROPERTIES LABELS "app" TIMEOUT 300)
+# A user's own classes: class labels in a label store train the feature classifier.
+add_test(NAME app_cli_own_classes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_own_classes_test.sh
+          $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
+set_tests_properties(app_cli_own_classes PROPERTIES LABELS "app" TIMEOUT 300)
