@@ -47,6 +47,7 @@ add_library(anchorlab_ui STATIC
   anchorlab/ui/label_store_list.cpp
   anchorlab/ui/training_options.cpp
   anchorlab/ui/training_dialog.cpp
+  anchorlab/ui/classifier_training_panel.cpp
 )
 add_library(anchorlab::ui ALIAS anchorlab_ui)
 # The Q_OBJECT headers sit next to their sources, so AUTOMOC finds them without a list.

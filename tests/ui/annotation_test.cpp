@@ -5,6 +5,8 @@
 #include <memory>
 
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
 #include <QFile>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -15,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <anchorlab/learning/label_store.hpp>
+#include <anchorlab/pipeline/class_labels.hpp>
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/scenario_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
@@ -63,9 +66,9 @@ struct AnnotatedWindow {
     ASSERT_EQ(window.shownSnapshot(), window.latestSnapshot());
   }
 
-  /// Clicks in the middle of the segment of the frozen frame's percept `index`.
+  /// Clicks in the middle of the segment of the shown frame's percept `index`.
   QString clickSegment(std::size_t index) {
-    const SnapshotPtr frozen = window.latestSnapshot();
+    const SnapshotPtr frozen = window.shownSnapshot();
     const pipeline::PerceptOutline& outline = frozen->view->outlines.at(index);
     const QPointF centre((outline.box.x + outline.box.br().x) / 2.0,
                          (outline.box.y + outline.box.br().y) / 2.0);
@@ -286,6 +289,157 @@ TEST(Annotation, AModelTrainedInTheDialogDecidesTheNextFrame) {
     }
   }
   EXPECT_GT(scored, 0u);
+}
+
+TEST(Annotation, ASegmentsClassIsStoredWithItsPatchAndUndoRemovesIt) {
+  AnnotatedWindow f;
+  f.playAndFreeze(1.0);
+  const SnapshotPtr frozen = f.window.shownSnapshot();
+  const QString percept = f.clickSegment(0);
+  auto* class_box = f.panel().findChild<QComboBox*>("class_box");
+  auto* set_class = f.panel().findChild<QPushButton*>("set_class_button");
+  ASSERT_NE(class_box, nullptr);
+  ASSERT_TRUE(set_class->isEnabled());
+  // The anchors' classes are offered; the person types a name of their own.
+  EXPECT_GE(class_box->findText(QStringLiteral("cup")), 0);
+  f.action("set_class_action")->trigger();  // L: the focus goes to the class box
+  QTest::keyClicks(class_box, QStringLiteral("espresso cup"));
+  QSignalSpy labelled(&f.controller, &ReplayController::classLabelled);
+  QTest::keyClick(class_box, Qt::Key_Return);
+  ASSERT_TRUE(labelled.wait(kTimeoutMs));
+  EXPECT_TRUE(f.panel().message().contains(QStringLiteral("espresso cup")));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return f.panel().countsText().contains(QStringLiteral("1 class labels")); },
+      kTimeoutMs));
+
+  {
+    const learning::LabelStore store = learning::LabelStore::open(f.store_path.toStdString());
+    ASSERT_EQ(store.classLabelCount(), 1u);
+    const learning::ClassLabel label = store.classLabels()[0];
+    EXPECT_EQ(label.label, "espresso cup");
+    EXPECT_EQ(label.percept_id, percept.toStdString());
+    EXPECT_EQ(label.annotator, "ada");
+    EXPECT_DOUBLE_EQ(label.frame_time_s, frozen->time_s);
+    // The patch is the segment as the frame showed it: its box, its mask.
+    const auto segments = pipeline::segmentsOfStore(store);
+    ASSERT_EQ(segments.size(), 1u);
+    const pipeline::PerceptOutline& outline = frozen->view->outlines.at(0);
+    EXPECT_EQ(segments[0].bgr_patch.size(), outline.box.size());
+    EXPECT_EQ(cv::countNonZero(segments[0].mask_patch), cv::countNonZero(outline.mask));
+    EXPECT_EQ(store.decisionCount(), 0u);  // no match labels came with it
+  }
+  // The name is offered from now on.
+  EXPECT_GE(class_box->findText(QStringLiteral("espresso cup")), 0);
+
+  f.action("undo_decision_action")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return f.panel().countsText().contains(QStringLiteral("0 class labels")); },
+      kTimeoutMs));
+  EXPECT_EQ(learning::LabelStore::open(f.store_path.toStdString()).classLabelCount(), 0u);
+  EXPECT_EQ(f.window.latestSnapshot()->frame, frozen->frame);  // nothing was re-decided
+}
+
+TEST(Annotation, AFrameSeenAMomentAgoIsLabelledWithItsOwnSimilarities) {
+  AnnotatedWindow f;
+  f.playAndFreeze(1.5);
+  const SnapshotPtr newest = f.window.latestSnapshot();
+  // Back five frames in the timeline, as a person who noticed a wrong decision would.
+  f.window.showFrame(newest->frame - 5);
+  const SnapshotPtr earlier = f.window.shownSnapshot();
+  ASSERT_EQ(earlier->frame, newest->frame - 5);
+  EXPECT_TRUE(f.panel().findChild<QLabel*>("segment_label")->text().contains(
+      QStringLiteral("not re-decided")));
+  std::size_t index = 0;
+  while (earlier->percepts.at(index).action != anchoring::AnchoringAction::kReacquire) {
+    ++index;
+  }
+  f.clickSegment(index);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.table().rowCount() > 0; }, kTimeoutMs));
+  const CandidateList shown = f.panel().candidates();
+
+  // "None of these: a new object", said about the earlier frame.
+  QSignalSpy past(&f.controller, &ReplayController::pastFrameLabelled);
+  QSignalSpy annotated(&f.controller, &ReplayController::frameAnnotated);
+  f.action("new_object_action")->trigger();
+  ASSERT_TRUE(past.wait(kTimeoutMs));
+  EXPECT_EQ(past.at(0).at(0).toULongLong(), earlier->frame);
+  EXPECT_TRUE(f.panel().message().contains(QStringLiteral("not re-decided")));
+  EXPECT_EQ(annotated.count(), 0);
+  EXPECT_EQ(f.window.latestSnapshot(), newest);  // the anchors since stay as they were
+
+  const std::vector<learning::LabelRow> rows = f.storedRows();
+  ASSERT_EQ(rows.size(), shown.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_DOUBLE_EQ(rows[i].frame_time_s, earlier->time_s);
+    EXPECT_EQ(rows[i].similarities, shown[i].similarities);
+    EXPECT_EQ(rows[i].label, 0);
+  }
+  // The similarities are the earlier frame's: the matcher's pair for that percept then.
+  for (const anchoring::AnchoringEvent& event : earlier->events) {
+    if (event.percept_id == rows[0].percept_id && event.pair &&
+        event.pair->anchor_id == rows[0].anchor_id) {
+      EXPECT_EQ(event.pair->similarities, rows[0].similarities);
+    }
+  }
+  f.action("undo_decision_action")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return f.storedRows().empty(); }, kTimeoutMs));
+  EXPECT_EQ(f.window.latestSnapshot(), newest);
+}
+
+TEST(Annotation, TheDialogTrainsAClassifierFromTheStoresClassLabels) {
+  AnnotatedWindow f;
+  f.playAndFreeze(0.5);
+  // Class labels as the panel stores them: red round tomatoes and white flat plates.
+  const QString named = f.dir.filePath(QStringLiteral("named.sqlite"));
+  {
+    learning::LabelStore store = learning::LabelStore::open(named.toStdString());
+    cv::RNG rng(5);
+    for (int i = 0; i < 24; ++i) {
+      const bool tomato = i % 2 == 0;
+      classification::LabelledSegment segment;
+      const int size = 18 + rng.uniform(0, 8);
+      segment.bgr_patch =
+          cv::Mat(tomato ? size : size / 3, tomato ? size : 2 * size, CV_8UC3,
+                  tomato ? cv::Scalar(40, 40, 200 + rng.uniform(0, 40))
+                         : cv::Scalar(230, 230, 230 + rng.uniform(0, 20)));
+      segment.mask_patch = cv::Mat(segment.bgr_patch.size(), CV_8UC1, cv::Scalar(255));
+      segment.attributes.size_m = tomato ? Eigen::Vector3d(0.07, 0.07, 0.065)
+                                         : Eigen::Vector3d(0.22, 0.22, 0.02);
+      segment.label = tomato ? "tomato" : "plate";
+      store.addClassLabel(pipeline::classLabelOf(segment, "p0", i * 0.1, "ada", "kitchen"));
+    }
+  }
+  TrainingDialog* dialog = f.window.showTrainingDialog();
+  ASSERT_TRUE(dialog->addStore(named));
+  auto* status = dialog->findChild<QLabel*>("classifier_status_label");
+  auto* use = dialog->findChild<QPushButton*>("use_classifier_button");
+  ASSERT_NE(status, nullptr);
+  EXPECT_FALSE(use->isEnabled());
+  QTest::mouseClick(dialog->findChild<QPushButton*>("train_classifier_button"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return use->isEnabled(); }, kTimeoutMs * 3))
+      << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QStringLiteral("2 labels (plate 12, tomato 12)")))
+      << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QStringLiteral("held-out accuracy 1.000")))
+      << status->text().toStdString();
+
+  // This window's shell game comes classified by the simulator: the swap is refused, clearly.
+  QSignalSpy failed(&f.controller, &ReplayController::annotationFailed);
+  QTest::mouseClick(use, Qt::LeftButton);
+  ASSERT_TRUE(failed.wait(kTimeoutMs));
+  EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("come classified")));
+
+  // A store without class labels says so.
+  const QString decisions_only = f.dir.filePath(QStringLiteral("decisions.sqlite"));
+  anchorlab::test::writeStore(decisions_only, anchorlab::test::syntheticPairs(40, 3));
+  TrainingDialog other;
+  ASSERT_TRUE(other.addStore(decisions_only));
+  auto* other_status = other.findChild<QLabel*>("classifier_status_label");
+  QTest::mouseClick(other.findChild<QPushButton*>("train_classifier_button"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return other_status->text().contains(QStringLiteral("no class labels")); },
+      kTimeoutMs * 3))
+      << other_status->text().toStdString();
 }
 
 }  // namespace

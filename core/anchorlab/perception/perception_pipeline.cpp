@@ -92,6 +92,13 @@ PerceptionResult PerceptionPipeline::perceiveSegmentation(const sensing::RgbdFra
   return result;
 }
 
+PerceptionPipeline PerceptionPipeline::withClassifier(
+    std::shared_ptr<const classification::Classifier> classifier) const {
+  PerceptionPipeline copy = *this;
+  copy.classifier_ = std::move(classifier);
+  return copy;
+}
+
 void PerceptionPipeline::classify(const sensing::RgbdFrame& frame, const Segment& segment,
                                   anchoring::Percept& percept,
                                   std::vector<std::string>& warnings) const {

@@ -70,6 +70,9 @@ class PerceptionPipeline {
 
   const Segmenter& segmenter() const { return *segmenter_; }
   const classification::Classifier* classifier() const { return classifier_.get(); }
+  /// This pipeline with another classifier (segmenter and finder shared, parameters copied).
+  PerceptionPipeline withClassifier(std::shared_ptr<const classification::Classifier> classifier)
+      const;
 
  private:
   PerceptionResult perceiveSegmentation(const sensing::RgbdFrame& frame,

@@ -98,4 +98,11 @@ bool PerceivingSource::next(PerceptFrame& frame) {
   return more;
 }
 
+bool PerceivingSource::setClassifier(std::shared_ptr<const classification::Classifier> classifier) {
+  // A new pipeline rather than a changed one: the old one may be shared with another source.
+  perception_ = std::make_shared<const perception::PerceptionPipeline>(
+      perception_->withClassifier(std::move(classifier)));
+  return true;
+}
+
 }  // namespace anchorlab::pipeline

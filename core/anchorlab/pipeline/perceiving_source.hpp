@@ -39,6 +39,7 @@ class PerceivingSource : public PerceptSource {
   }
   void setFrameViews(bool on) override { frame_views_ = on; }
   void setTruthDetail(bool on) override { truth_detail_ = on; }
+  bool setClassifier(std::shared_ptr<const classification::Classifier> classifier) override;
 
   /// The frame and what perception made of it at the last next(); null before the first.
   const sensing::RgbdFrame* lastFrame() const { return last_frame_ ? &*last_frame_ : nullptr; }

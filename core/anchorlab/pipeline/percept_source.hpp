@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <anchorlab/classification/classifier.hpp>
 #include <anchorlab/pipeline/percept_sequence.hpp>
 
 namespace anchorlab::pipeline {
@@ -37,6 +39,13 @@ class PerceptSource {
   /// simulator's instance image (for --mot-truth and labelling). Off by default: a pass over
   /// the image per frame that runs, the window and the node do not need.
   virtual void setTruthDetail(bool on) { (void)on; }
+  /// Classifies the percepts of the frames from the next one on with `classifier` (a model a
+  /// person just trained). False, and nothing changed, for a source whose percepts are not
+  /// classified here (recorded percepts, the simulator's oracle).
+  virtual bool setClassifier(std::shared_ptr<const classification::Classifier> classifier) {
+    (void)classifier;
+    return false;
+  }
 };
 
 }  // namespace anchorlab::pipeline

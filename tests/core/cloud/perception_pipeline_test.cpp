@@ -116,5 +116,55 @@ TEST(PerceptionPipelineTest, ASourceGoesOnPastAFrameItCannotPerceive) {
   EXPECT_NE(warnings[0].find("frames: frame at"), std::string::npos) << warnings[0];
 }
 
+TEST(PerceptionPipelineTest, AClassifierSwappedInNamesTheFramesFromTheNextOn) {
+  // A classifier a person just trained, reduced to its answer: everything is a mug.
+  class Mugs : public classification::Classifier {
+   public:
+    classification::ClassDistribution classify(
+        const classification::ClassifierInput&) const override {
+      return {{"mug", 1.0}};
+    }
+    const std::vector<std::string>& labels() const override { return labels_; }
+    std::string describe() const override { return "mugs"; }
+
+   private:
+    std::vector<std::string> labels_{"mug"};
+  };
+  class Frames : public sensing::FrameSource {
+   public:
+    std::string kind() const override { return "test"; }
+    std::string name() const override { return "frames"; }
+    std::size_t frameCount() const override { return 3; }
+    bool next(sensing::RgbdFrame& frame) override {
+      if (next_ == 3) {
+        return false;
+      }
+      source_.renderFrame(next_++, frame);
+      return true;
+    }
+    void rewind() override { next_ = 0; }
+
+   private:
+    sim::ScenarioFrameSource source_{sim::builtinScenario("simple-occlusion"), std::nullopt};
+    std::size_t next_ = 0;
+  };
+  const auto shared = pipelineWith(nullptr);
+  pipeline::PerceivingSource source(std::make_unique<Frames>(), shared, nullptr);
+  pipeline::PerceptFrame frame;
+  ASSERT_TRUE(source.next(frame));
+  EXPECT_EQ(frame.percepts.at(0).class_label, kUnclassifiedLabel);
+  ASSERT_TRUE(source.setClassifier(std::make_shared<const Mugs>()));
+  ASSERT_TRUE(source.next(frame));
+  ASSERT_EQ(frame.percepts.size(), 3u);
+  for (const anchoring::Percept& percept : frame.percepts) {
+    EXPECT_EQ(percept.class_label, "mug");
+  }
+  // The pipeline it started with is someone else's too, and stays as it was.
+  EXPECT_EQ(shared->classifier(), nullptr);
+  source.rewind();
+  ASSERT_TRUE(source.next(frame));
+  EXPECT_EQ(frame.percepts.at(0).class_label, "mug");  // a restart keeps the new classifier
+}
+
 }  // namespace
 }  // namespace anchorlab::perception

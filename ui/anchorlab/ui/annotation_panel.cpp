@@ -1,12 +1,14 @@
 #include <cmath>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -52,7 +54,11 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
                              tr("Select the segment of this frame whose matcher score is "
                                 "closest to the decision boundary"))),
       stop_uncertain_(new QCheckBox(tr("Stop at uncertain decisions, |score| <"))),
-      margin_box_(new QDoubleSpinBox) {
+      margin_box_(new QDoubleSpinBox),
+      class_box_(new QComboBox),
+      set_class_(button(tr("Set class (L)"), "set_class_button",
+                        tr("Store what the selected segment is (e.g. mug) as a class label; "
+                           "train the classifier from the store to use it"))) {
   store_label_->setWordWrap(true);
   segment_label_->setObjectName(QStringLiteral("segment_label"));
   message_label_->setObjectName(QStringLiteral("annotation_message"));
@@ -75,6 +81,24 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
   margin_box_->setRange(0.01, 2.0);
   margin_box_->setSingleStep(0.05);
   margin_box_->setValue(0.25);
+
+  class_box_->setObjectName(QStringLiteral("class_box"));
+  class_box_->setEditable(true);
+  class_box_->setInsertPolicy(QComboBox::NoInsert);
+  class_box_->setMinimumContentsLength(12);
+  class_box_->setToolTip(tr("The selected segment's class: pick one or type a new name"));
+  set_class_->setEnabled(false);
+  connect(class_box_->lineEdit(), &QLineEdit::returnPressed, this, [this] {
+    if (set_class_->isEnabled()) {
+      set_class_->click();
+    }
+  });
+  connect(set_class_, &QPushButton::clicked, this, [this] {
+    const QString label = className();
+    if (!label.isEmpty()) {
+      emit classChosen(label);
+    }
+  });
 
   table_->setObjectName(QStringLiteral("candidate_table"));
   // The five similarities of the pair, in the order of anchoring::Feature, then the score.
@@ -133,6 +157,10 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
   choice_row->addStretch(1);
   choice_row->addWidget(undo_);
   choice_row->addWidget(redo_);
+  auto* class_row = new QHBoxLayout;
+  class_row->addWidget(new QLabel(tr("Class")));
+  class_row->addWidget(class_box_, 1);
+  class_row->addWidget(set_class_);
   auto* queue_row = new QHBoxLayout;
   queue_row->addWidget(stop_uncertain_);
   queue_row->addWidget(margin_box_);
@@ -144,6 +172,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
   layout->addLayout(query_row);
   layout->addWidget(table_, 1);
   layout->addLayout(choice_row);
+  layout->addLayout(class_row);
   layout->addLayout(queue_row);
   layout->addWidget(counts_label_);
   layout->addWidget(message_label_);
@@ -186,11 +215,18 @@ void AnnotationPanel::setStore(const QString& path, const QString& annotator) {
   store_label_->setToolTip(path);
 }
 
-void AnnotationPanel::setFrozen(bool frozen, std::size_t frame) {
+void AnnotationPanel::setFrozen(bool frozen, std::size_t frame, std::size_t newest) {
   frozen_ = frozen;
+  past_frame_ = frozen && newest > frame;
   if (!frozen) {
     setSegment({});
     segment_label_->setText(tr("Freeze (F) to annotate the frame shown"));
+  } else if (past_frame_) {
+    segment_label_->setText(tr("Frame %1 (the newest is %2): click a segment. Its labels are "
+                               "stored with frame %1's similarities; the anchors since are not "
+                               "re-decided")
+                                .arg(frame)
+                                .arg(newest));
   } else {
     segment_label_->setText(
         tr("Frozen at frame %1: click a segment in the camera view").arg(frame));
@@ -198,13 +234,38 @@ void AnnotationPanel::setFrozen(bool frozen, std::size_t frame) {
   next_uncertain_->setEnabled(frozen);
 }
 
+void AnnotationPanel::setKnownClasses(const QStringList& labels) {
+  const QString typed = class_box_->currentText();
+  class_box_->clear();
+  class_box_->addItems(labels);
+  class_box_->setCurrentText(typed);
+}
+
+QString AnnotationPanel::className() const {
+  return class_box_->currentText().trimmed();
+}
+
+void AnnotationPanel::setClassName(const QString& label) {
+  class_box_->setCurrentText(label);
+}
+
+void AnnotationPanel::focusClass() {
+  class_box_->setFocus();
+  class_box_->lineEdit()->selectAll();
+}
+
 void AnnotationPanel::setSegment(const QString& percept_id) {
   segment_ = percept_id;
   candidates_.clear();
   table_->setRowCount(0);
   new_object_->setEnabled(!percept_id.isEmpty());
+  set_class_->setEnabled(!percept_id.isEmpty());
   if (!percept_id.isEmpty()) {
-    segment_label_->setText(tr("Segment <b>%1</b>: which anchor is it?").arg(percept_id));
+    segment_label_->setText(
+        (past_frame_ ? tr("Segment <b>%1</b> of an earlier frame: which anchor was it? (or set "
+                          "its class)")
+                     : tr("Segment <b>%1</b>: which anchor is it? (or set its class)"))
+            .arg(percept_id));
   } else if (frozen_) {
     segment_label_->setText(tr("Click a segment in the camera view"));
   }
@@ -252,11 +313,13 @@ void AnnotationPanel::showCandidates(const CandidateList& candidates,
 }
 
 void AnnotationPanel::setCounts(const AnnotationCounts& counts, bool can_undo, bool can_redo) {
-  counts_label_->setText(tr("This session: %1 decisions, %2 labels (%3 match, %4 no match)")
-                             .arg(counts.decisions)
-                             .arg(counts.labels)
-                             .arg(counts.matches)
-                             .arg(counts.non_matches));
+  counts_label_->setText(
+      tr("This session: %1 decisions, %2 labels (%3 match, %4 no match), %5 class labels")
+          .arg(counts.decisions)
+          .arg(counts.labels)
+          .arg(counts.matches)
+          .arg(counts.non_matches)
+          .arg(counts.class_labels));
   undo_->setEnabled(can_undo);
   redo_->setEnabled(can_redo);
 }

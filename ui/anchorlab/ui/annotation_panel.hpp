@@ -1,11 +1,13 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 #include <anchorlab/ui/snapshot_types.hpp>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -21,11 +23,12 @@ class AnchorThumbnails;
 /// the frozen frame, its best N anchors (thumbnail of the latest percept, id, class, colour
 /// word, the five similarities, the matcher's score), the time window k, the choices (a
 /// candidate, or a new object), undo / redo, the session's counts and the uncertain-decision
-/// queue. It only shows and asks; the main window sends the requests to the controller.
+/// queue, and the segment's class ("this is a mug") for training the classifier. It only shows
+/// and asks; the main window sends the requests to the controller.
 ///
 /// Children are named ("candidate_table", "new_object_button", "count_box", "window_slider",
 /// "undo_button", "redo_button", "next_uncertain_button", "stop_uncertain_box",
-/// "counts_label", "annotation_message") so tests find them.
+/// "counts_label", "annotation_message", "class_box", "set_class_button") so tests find them.
 class AnnotationPanel : public QWidget {
   Q_OBJECT
 
@@ -44,8 +47,17 @@ class AnnotationPanel : public QWidget {
 
   /// The store decisions go to, and who makes them; an empty path: none open yet.
   void setStore(const QString& path, const QString& annotator);
-  /// Whether the source is frozen on frame `frame` (1-based, for the text).
-  void setFrozen(bool frozen, std::size_t frame);
+  /// Whether the source is frozen on frame `frame` (1-based, for the text); `newest` (1-based)
+  /// above `frame` says the frame shown is an earlier one.
+  void setFrozen(bool frozen, std::size_t frame, std::size_t newest = 0);
+  /// The classes offered for a segment (the classifier's, and those given so far); a new one
+  /// can be typed.
+  void setKnownClasses(const QStringList& labels);
+  /// The class typed or picked, trimmed.
+  QString className() const;
+  void setClassName(const QString& label);
+  /// Puts the keyboard focus in the class box (the L key).
+  void focusClass();
   /// The segment being annotated (empty: none), and its candidates once they arrive.
   void setSegment(const QString& percept_id);
   QString segment() const { return segment_; }
@@ -64,6 +76,8 @@ class AnnotationPanel : public QWidget {
  signals:
   void candidateChosen(QString anchor_id);
   void newObjectChosen();
+  /// "Set class": the selected segment is a `label`.
+  void classChosen(QString label);
   /// The count or the window changed: the shown candidates are stale.
   void candidateQueryChanged();
   void undoRequested();
@@ -89,9 +103,12 @@ class AnnotationPanel : public QWidget {
   QPushButton* next_uncertain_;
   QCheckBox* stop_uncertain_;
   QDoubleSpinBox* margin_box_;
+  QComboBox* class_box_;
+  QPushButton* set_class_;
   QString segment_;
   CandidateList candidates_;
   bool frozen_ = false;
+  bool past_frame_ = false;
 };
 
 }  // namespace anchorlab::ui

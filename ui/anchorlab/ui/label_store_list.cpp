@@ -74,10 +74,11 @@ QString LabelStoreList::tryAdd(const QString& path) {
   QString summary;
   try {
     const learning::LabelStore store = learning::LabelStore::open(absolute.toStdString());
-    summary = tr("%1 — %2 pairs in %3 decisions")
+    summary = tr("%1 — %2 pairs in %3 decisions, %4 class labels")
                   .arg(info.fileName())
                   .arg(store.rowCount())
-                  .arg(store.decisionCount());
+                  .arg(store.decisionCount())
+                  .arg(store.classLabelCount());
   } catch (const std::exception& e) {
     return QString::fromUtf8(e.what());
   }

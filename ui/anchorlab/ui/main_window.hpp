@@ -101,6 +101,13 @@ class MainWindow : public QMainWindow {
   /// a new object.
   void chooseCandidate(int index);
   void chooseNewObject();
+  /// "Set class": the selected segment of the frame shown is the panel's class.
+  void chooseClass(const QString& label);
+  /// While frozen, a frame was shown: the annotation panel follows it (the newest, or an
+  /// earlier one from the timeline).
+  void onFrozenFrameShown();
+  void onPastFrameLabelled(qulonglong frame, const QString& percept_id);
+  void onClassLabelled(const QString& percept_id, const QString& label);
   AnnotationPanel* annotationPanel() const { return annotation_panel_; }
 
   /// The parameters Tools ▸ Train matcher uses for the four kinds (the configuration's
@@ -237,6 +244,10 @@ class MainWindow : public QMainWindow {
   QString annotating_percept_;
   QString annotator_;
   QString label_store_path_;
+  /// The frame the annotation panel is on while frozen.
+  std::optional<std::size_t> annotation_frame_;
+  /// Classes given as class labels in this window, offered with the anchors' classes.
+  QStringList given_classes_;
   learning::TrainingParams training_params_;
   QPointer<TrainingDialog> training_dialog_;
   /// Segments already annotated in the frame `annotated_frame_`, which the queue skips.

@@ -15,6 +15,7 @@
 #include <QMenuBar>
 #include <QStatusBar>
 
+#include <anchorlab/pipeline/class_labels.hpp>
 #include <anchorlab/ui/annotation_panel.hpp>
 #include <anchorlab/ui/camera_view.hpp>
 #include <anchorlab/ui/event_log_model.hpp>
@@ -74,6 +75,12 @@ void MainWindow::createAnnotation() {
   add("new_object_action", tr("New object"), QKeySequence(Qt::Key_N),
       tr("The selected segment is a new object: every pair 0, acquire (N)"),
       &MainWindow::chooseNewObject);
+  add("set_class_action", tr("Set class of segment"), QKeySequence(Qt::Key_L),
+      tr("Type or pick what the selected segment is (e.g. mug), Enter stores it (L)"), [this] {
+        if (isFrozen() && !annotation_panel_->segment().isEmpty()) {
+          annotation_panel_->focusClass();
+        }
+      });
   add("next_uncertain_action", tr("Next uncertain segment"), QKeySequence(Qt::Key_U),
       tr("Select the segment whose matcher score is nearest the boundary (U)"),
       &MainWindow::selectNextUncertain);
@@ -84,8 +91,9 @@ void MainWindow::createAnnotation() {
       tr("Store the last undone decision again and re-apply it (Ctrl+Shift+Z)"),
       [this] { controller_->redoAnnotation(); });
   menu->addSeparator();
-  add("train_action", tr("&Train matcher…"), QKeySequence(Qt::CTRL | Qt::Key_T),
-      tr("Retrain the matcher from label stores and swap it in (Ctrl+T)"),
+  add("train_action", tr("&Train matcher and classifier…"), QKeySequence(Qt::CTRL | Qt::Key_T),
+      tr("Retrain the matcher from label stores' decisions, or the classifier from their class "
+         "labels, and swap it in (Ctrl+T)"),
       [this] { showTrainingDialog(); });
   QMenu* choose = menu->addMenu(tr("Choose candidate"));
   for (int i = 1; i <= 9; ++i) {
@@ -106,6 +114,14 @@ void MainWindow::createAnnotation() {
     }
   });
   connect(annotation_panel_, &AnnotationPanel::newObjectChosen, this, &MainWindow::chooseNewObject);
+  connect(annotation_panel_, &AnnotationPanel::classChosen, this, &MainWindow::chooseClass);
+  connect(controller_, &ReplayController::pastFrameLabelled, this,
+          &MainWindow::onPastFrameLabelled);
+  connect(controller_, &ReplayController::classLabelled, this, &MainWindow::onClassLabelled);
+  connect(controller_, &ReplayController::classifierChanged, this,
+          [this](const QString& description) {
+            statusBar()->showMessage(tr("Next frame classifies with: %1").arg(description), 8000);
+          });
   connect(annotation_panel_, &AnnotationPanel::candidateQueryChanged, this,
           &MainWindow::requestCandidates);
   connect(annotation_panel_, &AnnotationPanel::undoRequested, controller_,
@@ -162,6 +178,9 @@ TrainingDialog* MainWindow::showTrainingDialog() {
               controller_->setMatcher(std::move(matcher));
               statusBar()->showMessage(tr("Next frame decides with: %1").arg(description), 8000);
             });
+    connect(training_dialog_, &TrainingDialog::classifierChosen, this,
+            [this](std::shared_ptr<const classification::Classifier> classifier,
+                   const QString&) { controller_->setClassifier(std::move(classifier)); });
   }
   training_dialog_->show();
   training_dialog_->raise();
@@ -197,41 +216,41 @@ void MainWindow::selectSegment(const QString& percept_id) {
 
 void MainWindow::requestCandidates() {
   const QString percept_id = annotation_panel_->segment();
-  if (percept_id.isEmpty() || !latest_) {
+  if (percept_id.isEmpty() || !shown_) {
     return;
   }
-  controller_->requestCandidates(latest_->frame, percept_id, annotation_panel_->candidateCount(),
+  controller_->requestCandidates(shown_->frame, percept_id, annotation_panel_->candidateCount(),
                                  annotation_panel_->windowS());
 }
 
 void MainWindow::onCandidates(const QString& percept_id, const CandidateList& candidates) {
-  if (percept_id != annotation_panel_->segment() || !latest_) {
+  if (percept_id != annotation_panel_->segment() || !shown_) {
     return;  // an answer for a segment since deselected
   }
-  annotation_panel_->showCandidates(candidates, *latest_, thumbnails_);
+  annotation_panel_->showCandidates(candidates, *shown_, thumbnails_);
   annotation_panel_->showMessage(
       tr("Click the anchor %1 is, a number key, or N for a new object").arg(percept_id));
 }
 
 void MainWindow::chooseCandidate(int index) {
   const CandidateList& shown = annotation_panel_->candidates();
-  if (!isFrozen() || !latest_ || index < 0 || index >= static_cast<int>(shown.size())) {
+  if (!isFrozen() || !shown_ || index < 0 || index >= static_cast<int>(shown.size())) {
     return;
   }
   annotating_percept_ = annotation_panel_->segment();
   const double k = annotation_panel_->windowS();
-  controller_->annotate(latest_->frame, annotating_percept_, shown,
+  controller_->annotate(shown_->frame, annotating_percept_, shown,
                         QString::fromStdString(shown[static_cast<std::size_t>(index)].anchor_id),
                         k < 0.0 ? std::numeric_limits<double>::infinity() : k);
 }
 
 void MainWindow::chooseNewObject() {
-  if (!isFrozen() || !latest_ || annotation_panel_->segment().isEmpty()) {
+  if (!isFrozen() || !shown_ || annotation_panel_->segment().isEmpty()) {
     return;
   }
   annotating_percept_ = annotation_panel_->segment();
   const double k = annotation_panel_->windowS();
-  controller_->annotate(latest_->frame, annotating_percept_, annotation_panel_->candidates(), {},
+  controller_->annotate(shown_->frame, annotating_percept_, annotation_panel_->candidates(), {},
                         k < 0.0 ? std::numeric_limits<double>::infinity() : k);
 }
 
@@ -279,15 +298,15 @@ void MainWindow::onStoppedAtUncertain(qulonglong frame, const QString& percept_i
 }
 
 void MainWindow::selectNextUncertain() {
-  if (!isFrozen() || !latest_) {
+  if (!isFrozen() || !shown_) {
     return;
   }
   QString closest;
   double closest_score = std::numeric_limits<double>::infinity();
-  for (const anchoring::AnchoringEvent& event : latest_->events) {
+  for (const anchoring::AnchoringEvent& event : shown_->events) {
     const QString percept = QString::fromStdString(event.percept_id);
     const bool annotated =
-        annotated_frame_ == latest_->frame && annotated_segments_.contains(percept);
+        annotated_frame_ == shown_->frame && annotated_segments_.contains(percept);
     if (event.pair && !percept.isEmpty() && std::abs(event.pair->score) < closest_score &&
         percept != annotation_panel_->segment() && !annotated) {
       closest_score = std::abs(event.pair->score);
@@ -299,6 +318,69 @@ void MainWindow::selectNextUncertain() {
     return;
   }
   selectSegment(closest);
+}
+
+void MainWindow::chooseClass(const QString& label) {
+  const QString percept_id = annotation_panel_->segment();
+  if (!isFrozen() || !shown_ || percept_id.isEmpty() || label.isEmpty()) {
+    return;
+  }
+  const std::optional<classification::LabelledSegment> segment =
+      pipeline::segmentOfPercept(*shown_, percept_id.toStdString(), label.toStdString());
+  if (!segment) {
+    annotation_panel_->showMessage(
+        tr("No image of %1 in this frame: a class label needs the segment's pixels")
+            .arg(percept_id),
+        true);
+    return;
+  }
+  try {
+    controller_->labelClass(
+        pipeline::classLabelOf(*segment, percept_id.toStdString(), shown_->time_s, {}, {}));
+  } catch (const std::exception& e) {
+    annotation_panel_->showMessage(QString::fromUtf8(e.what()), true);
+  }
+}
+
+void MainWindow::onClassLabelled(const QString& percept_id, const QString& label) {
+  if (!given_classes_.contains(label)) {
+    given_classes_.append(label);
+  }
+  onFrozenFrameShown();
+  annotation_panel_->showMessage(
+      tr("%1 is a %2: class label stored. Train the classifier from the store to use it "
+         "(Annotate ▸ Train matcher and classifier…, Ctrl+T)")
+          .arg(percept_id, label));
+}
+
+void MainWindow::onPastFrameLabelled(qulonglong frame, const QString& percept_id) {
+  annotating_percept_.clear();
+  camera_view_->setSelectedPercept({});
+  annotation_panel_->setSegment({});
+  annotation_panel_->showMessage(
+      tr("Labels of %1 in frame %2 stored with that frame's similarities. The anchors since "
+         "are not re-decided: retrain the matcher (Ctrl+T) to apply the correction")
+          .arg(percept_id)
+          .arg(frame + 1));
+}
+
+void MainWindow::onFrozenFrameShown() {
+  if (!shown_) {
+    return;
+  }
+  if (annotation_frame_ != shown_->frame) {
+    annotation_frame_ = shown_->frame;
+    camera_view_->setSelectedPercept({});
+    annotation_panel_->setFrozen(true, shown_->frame + 1, latest_ ? latest_->frame + 1 : 0);
+  }
+  QStringList classes;
+  for (const pipeline::AnchorSummary& anchor : shown_->anchors) {
+    classes.append(QString::fromStdString(anchor.class_label));
+  }
+  classes.append(given_classes_);
+  classes.removeDuplicates();
+  classes.sort();
+  annotation_panel_->setKnownClasses(classes);
 }
 
 }  // namespace anchorlab::ui

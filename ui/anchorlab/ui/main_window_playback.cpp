@@ -44,7 +44,7 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   if (isFrozen() && (!latest_ || latest_->frame != snapshot->frame)) {
     // A frame still in flight when the freeze came in: annotation moves to it.
     camera_view_->setSelectedPercept({});
-    annotation_panel_->setFrozen(true, snapshot->frame + 1);
+    annotation_frame_.reset();
   }
   latest_ = snapshot;
   rendered_latest_ = false;
@@ -108,6 +108,9 @@ void MainWindow::showInViews(const SnapshotPtr& snapshot) {
   scene_view_->setOptions(options);
   scene_view_->showSnapshot(snapshot, trails);
   timeline_->setCurrentFrame(s.frame);
+  if (isFrozen()) {
+    onFrozenFrameShown();
+  }
 
   matcher_label_->setFullText(tr("Matcher: %1").arg(QString::fromStdString(s.matcher)));
   const std::size_t total = s.frame_total > 0 ? s.frame_total : controller_->frameCount();
@@ -236,12 +239,14 @@ void MainWindow::toggleFreeze() {
     // Annotation works on the newest frame, the one the system just decided.
     showLive();
     statusBar()->showMessage(tr("Frozen (Esc resumes)"));
-    annotation_panel_->setFrozen(true, latest_ ? latest_->frame + 1 : 0);
+    annotation_frame_.reset();
+    onFrozenFrameShown();
     findChild<QDockWidget*>(QStringLiteral("annotation_dock"))->raise();
   } else {
     statusBar()->clearMessage();
     camera_view_->setSelectedPercept({});
     annotation_panel_->setFrozen(false, 0);
+    annotation_frame_.reset();
     showLive();
     controller_->play();
   }

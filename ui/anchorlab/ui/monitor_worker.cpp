@@ -110,6 +110,12 @@ void MonitorWorker::setMatcher(std::shared_ptr<const anchoring::Matcher> /*match
       tr("Monitor mode: the matcher is the node's; start anchorlab ros with --matcher FILE"));
 }
 
+void MonitorWorker::setClassifier(
+    std::shared_ptr<const classification::Classifier> /*classifier*/) {
+  emit annotationFailed(tr("Monitor mode: the classifier is the node's; start anchorlab ros "
+                           "with --classifier feature:FILE"));
+}
+
 void MonitorWorker::openLabelStore(const QString& path,
                                    const pipeline::AnnotationSession::Params& params) {
   try {
@@ -120,6 +126,10 @@ void MonitorWorker::openLabelStore(const QString& path,
   }
   params_ = params;
   decision_ids_.clear();
+  class_labels_.clear();
+  undone_class_labels_.clear();
+  newest_is_class_.clear();
+  undone_is_class_.clear();
   emit labelStoreOpened(path);
 }
 
@@ -182,13 +192,58 @@ void MonitorWorker::mirror(const pipeline::AnnotationReply& reply) {
       // No anchor to compare with is an acquire without labels, as in AnnotationSession.
       decision_ids_.push_back(labels.candidates.empty() ? 0 : store_->addDecision(labels));
     }
+    if (reply.changed && reply.op == "undo") {
+      if (!newest_is_class_.empty()) {
+        newest_is_class_.pop_back();
+      }
+      undone_is_class_.push_back(false);
+    } else if (reply.changed) {
+      newest_is_class_.push_back(false);
+      if (reply.op == "redo" && !undone_is_class_.empty()) {
+        undone_is_class_.pop_back();
+      } else if (reply.op != "redo") {
+        undone_is_class_.clear();
+        undone_class_labels_.clear();
+      }
+    }
     if (reply.snapshot) {
       emit frameAnnotated(generation_, withViewOf(reply.snapshot));
     }
   } catch (const std::exception& e) {
     emit annotationFailed(QString::fromUtf8(e.what()));
   }
-  emit annotationCountsChanged(reply.counts, reply.can_undo, reply.can_redo);
+  counts_ = reply.counts;
+  node_can_undo_ = reply.can_undo;
+  node_can_redo_ = reply.can_redo;
+  reportCounts();
+}
+
+void MonitorWorker::reportCounts() {
+  AnnotationCounts counts = counts_;
+  counts.class_labels = class_labels_.size();
+  emit annotationCountsChanged(counts, node_can_undo_ || !class_labels_.empty(),
+                               node_can_redo_ || !undone_class_labels_.empty());
+}
+
+void MonitorWorker::labelClass(const learning::ClassLabel& label) {
+  if (!hasStore()) {
+    return;
+  }
+  try {
+    learning::ClassLabel stored = label;
+    stored.annotator = params_.annotator;
+    stored.session = params_.session;
+    stored.id = store_->addClassLabel(stored);
+    class_labels_.push_back(std::move(stored));
+    newest_is_class_.push_back(true);
+    undone_class_labels_.clear();
+    undone_is_class_.clear();
+    emit classLabelled(QString::fromStdString(label.percept_id),
+                       QString::fromStdString(label.label));
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts();
 }
 
 void MonitorWorker::annotate(std::size_t frame, const QString& percept_id,
@@ -206,6 +261,9 @@ void MonitorWorker::annotate(std::size_t frame, const QString& percept_id,
   request.k_s = k_s;
   if (const std::optional<pipeline::AnnotationReply> reply = ask(request)) {
     mirror(*reply);
+    if (reply->changed && !reply->snapshot) {
+      emit pastFrameLabelled(frame, percept_id);
+    }
   }
 }
 
@@ -221,11 +279,38 @@ void MonitorWorker::changeOnNode(const char* op) {
 }
 
 void MonitorWorker::undoAnnotation() {
-  changeOnNode("undo");
+  if (!store_ || newest_is_class_.empty() || !newest_is_class_.back()) {
+    changeOnNode("undo");
+    return;
+  }
+  try {
+    store_->removeClassLabel(class_labels_.back().id);
+    undone_class_labels_.push_back(std::move(class_labels_.back()));
+    class_labels_.pop_back();
+    newest_is_class_.pop_back();
+    undone_is_class_.push_back(true);
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts();
 }
 
 void MonitorWorker::redoAnnotation() {
-  changeOnNode("redo");
+  if (!store_ || undone_is_class_.empty() || !undone_is_class_.back()) {
+    changeOnNode("redo");
+    return;
+  }
+  try {
+    learning::ClassLabel label = std::move(undone_class_labels_.back());
+    undone_class_labels_.pop_back();
+    undone_is_class_.pop_back();
+    label.id = store_->addClassLabel(label);
+    class_labels_.push_back(std::move(label));
+    newest_is_class_.push_back(true);
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts();
 }
 
 learning::LabelStore* MonitorWorker::labelStore() {

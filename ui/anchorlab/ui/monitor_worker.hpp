@@ -42,6 +42,7 @@ class MonitorWorker : public WorkerBase {
   void setQuery(const QString& goal) override;
   void setSpeed(double speed) override;
   void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) override;
+  void setClassifier(std::shared_ptr<const classification::Classifier> classifier) override;
 
   void openLabelStore(const QString& path,
                       const pipeline::AnnotationSession::Params& params) override;
@@ -49,6 +50,8 @@ class MonitorWorker : public WorkerBase {
                          double window_k_s) override;
   void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
                 const std::optional<std::string>& chosen, double k_s) override;
+  /// Class labels are the window's own: stored here, never sent to the node.
+  void labelClass(const learning::ClassLabel& label) override;
   void undoAnnotation() override;
   void redoAnnotation() override;
 
@@ -77,6 +80,17 @@ class MonitorWorker : public WorkerBase {
   /// Ids in the local store of the remote session's decisions, newest last (undo removes the
   /// last one); the remote session keeps the same order.
   std::vector<std::int64_t> decision_ids_;
+  /// Class labels given here (id in the local store), and undone; `newest_is_class_` orders
+  /// them with the node's decisions, so undo and redo take the newest of either.
+  std::vector<learning::ClassLabel> class_labels_;
+  std::vector<learning::ClassLabel> undone_class_labels_;
+  std::vector<bool> newest_is_class_;
+  std::vector<bool> undone_is_class_;
+  /// The counts the node reported last, with this window's class labels.
+  AnnotationCounts counts_;
+  bool node_can_undo_ = false;
+  bool node_can_redo_ = false;
+  void reportCounts();
   SnapshotPtr newest_;
   QString status_;
   quint64 generation_ = 0;

@@ -69,6 +69,7 @@ void ReplayController::startWorker(WorkerBase* worker) {
     matcher_description_ = description.toStdString();
     emit matcherChanged(description);
   });
+  connect(worker_, &WorkerBase::classifierChanged, this, &ReplayController::classifierChanged);
   connect(worker_, &WorkerBase::labelStoreOpened, this, &ReplayController::labelStoreOpened);
   connect(worker_, &WorkerBase::annotationFailed, this, &ReplayController::annotationFailed);
   connect(worker_, &WorkerBase::candidatesReady, this, &ReplayController::candidatesReady);
@@ -80,6 +81,8 @@ void ReplayController::startWorker(WorkerBase* worker) {
       emit frameAnnotated(std::move(s));
     }
   });
+  connect(worker_, &WorkerBase::pastFrameLabelled, this, &ReplayController::pastFrameLabelled);
+  connect(worker_, &WorkerBase::classLabelled, this, &ReplayController::classLabelled);
   connect(worker_, &WorkerBase::statusChanged, this, &ReplayController::sourceStatus);
   connect(worker_, &WorkerBase::stoppedAtUncertain, this,
           [this](quint64 generation, qulonglong frame, const QString& percept_id) {
@@ -155,6 +158,15 @@ void ReplayController::setSpeed(double speed) {
       worker_, [w = worker_, speed] { w->setSpeed(speed); }, Qt::QueuedConnection);
 }
 
+void ReplayController::setClassifier(std::shared_ptr<const classification::Classifier> classifier) {
+  if (!classifier) {
+    throw std::invalid_argument("ReplayController::setClassifier: classifier must not be null");
+  }
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, classifier] { w->setClassifier(classifier); },
+      Qt::QueuedConnection);
+}
+
 void ReplayController::setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) {
   if (!matcher) {
     throw std::invalid_argument("ReplayController::setMatcher: matcher must not be null");
@@ -192,6 +204,11 @@ void ReplayController::annotate(std::size_t frame, const QString& percept_id,
         w->annotate(frame, percept_id, shown, chosen, k_s);
       },
       Qt::QueuedConnection);
+}
+
+void ReplayController::labelClass(const learning::ClassLabel& label) {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, label] { w->labelClass(label); }, Qt::QueuedConnection);
 }
 
 void ReplayController::exportLabels(const QString& csv_path) {

@@ -12,6 +12,7 @@
 
 #include <anchorlab/anchoring/anchoring_system.hpp>
 #include <anchorlab/anchoring/matcher.hpp>
+#include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/pipeline/percept_source.hpp>
 #include <anchorlab/pipeline/reasoner.hpp>
 #include <anchorlab/pipeline/remote_anchoring.hpp>
@@ -69,21 +70,29 @@ class ReplayController : public QObject {
   /// Swaps the matcher (not null): the next frame, and every run after a restart, use it;
   /// matcherChanged reports it.
   void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher);
+  /// Classifies the percepts from the next frame on with `classifier` (not null);
+  /// classifierChanged, or annotationFailed when the input's percepts come classified.
+  void setClassifier(std::shared_ptr<const classification::Classifier> classifier);
 
-  /// Annotation (DESIGN.md §2; the paper's Fig. 3) works on the newest frame processed.
+  /// Annotation (DESIGN.md §2; the paper's Fig. 3) works on the newest frame processed and on
+  /// the frames before it that the annotation session keeps (AnnotationSession::kPastFrames).
   /// Opens the label store at `path` (created when absent) for the decisions of `annotator` in
   /// `session`; labelStoreOpened or annotationFailed (a corrupt file, a newer schema) answer.
   void openLabelStore(const QString& path, const QString& annotator, const QString& session);
-  /// The best `count` anchors for `percept_id` of `frame`, which must be the newest frame
-  /// processed, as the system was before it; with `window_k_s` ≥ 0 only anchors last seen
-  /// within [t − k, t]. candidatesReady answers (annotationFailed when the frame moved on).
+  /// The best `count` anchors for `percept_id` of `frame` (the newest frame or a kept one), as
+  /// the system was before it; with `window_k_s` ≥ 0 only anchors last seen within [t − k, t].
+  /// candidatesReady answers (annotationFailed when the frame is no longer kept).
   void requestCandidates(std::size_t frame, const QString& percept_id, int count,
                          double window_k_s);
   /// `percept_id` is `chosen_anchor` (labels: that pair 1, the other `shown` 0), or a new
-  /// object when `chosen_anchor` is empty (all 0); stored in one transaction, and the frame
-  /// re-decided: frameAnnotated brings its new snapshot.
+  /// object when `chosen_anchor` is empty (all 0); stored in one transaction. The newest frame
+  /// is re-decided (frameAnnotated brings its new snapshot); for an earlier frame only the
+  /// labels are stored (pastFrameLabelled).
   void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
                 const QString& chosen_anchor, double k_s);
+  /// Stores a segment's class label ("this is a mug"); classLabelled or annotationFailed
+  /// answer. Undo and redo take it like a decision.
+  void labelClass(const learning::ClassLabel& label);
   /// Undo / redo of the newest decision: its labels, and its anchoring action when it is of
   /// the newest frame (then frameAnnotated brings the frame again).
   void undoAnnotation();
@@ -136,6 +145,8 @@ class ReplayController : public QObject {
   void playingChanged(bool playing);
   /// Processing a frame threw; playing stopped. `message` is the exception's what().
   void failed(QString message);
+  /// The classifier in use changed (setClassifier).
+  void classifierChanged(QString description);
   /// The matcher in use changed (setMatcher).
   void matcherChanged(QString description);
   /// The label store is open for annotation.
@@ -148,6 +159,11 @@ class ReplayController : public QObject {
   void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
   /// The newest frame after an annotation, undo or redo.
   void frameAnnotated(std::shared_ptr<const anchorlab::pipeline::Snapshot> snapshot);
+  /// A decision about `frame`, before the newest, was stored with that frame's similarities;
+  /// the anchors of the frames since were not re-decided.
+  void pastFrameLabelled(qulonglong frame, QString percept_id);
+  /// A class label was stored.
+  void classLabelled(QString percept_id, QString label);
   /// The session's decisions and labels, and whether undo / redo can do anything.
   void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
                                bool can_redo);

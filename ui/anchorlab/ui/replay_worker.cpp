@@ -91,6 +91,17 @@ void ReplayWorker::setMatcher(std::shared_ptr<const anchoring::Matcher> matcher)
   emit matcherChanged(QString::fromStdString(matcher_->description()));
 }
 
+void ReplayWorker::setClassifier(std::shared_ptr<const classification::Classifier> classifier) {
+  const QString description = QString::fromStdString(classifier->describe());
+  if (source_->setClassifier(std::move(classifier))) {
+    emit classifierChanged(description);
+  } else {
+    emit annotationFailed(tr("This input's percepts come classified (recorded percepts or the "
+                             "simulator's truth): a classifier changes nothing; use PCL "
+                             "perception (--perception pcl) to classify them"));
+  }
+}
+
 void ReplayWorker::resetSystem() {
   // The runner refers to the system, so it goes first and comes back last.
   runner_.reset();
@@ -226,10 +237,10 @@ bool ReplayWorker::canAnnotate(std::size_t frame) {
            "processed"));
     return false;
   }
-  if (annotation_->frame() != frame) {
-    // Frames still in flight when the freeze came in: the window shows the newest shortly.
-    emit annotationFailed(
-        tr("The frame moved on to %1; choose the segment again").arg(annotation_->frame() + 1));
+  if (!annotation_->canAnnotate(frame)) {
+    emit annotationFailed(tr("Frame %1 is no longer kept for annotation (the newest is %2)")
+                              .arg(frame + 1)
+                              .arg(annotation_->frame() + 1));
     return false;
   }
   return true;
@@ -243,9 +254,9 @@ void ReplayWorker::requestCandidates(std::size_t frame, const QString& percept_i
   try {
     const std::optional<double> window =
         window_k_s >= 0.0 ? std::optional<double>(window_k_s) : std::nullopt;
-    emit candidatesReady(
-        percept_id, annotation_->candidates(percept_id.toStdString(),
-                                            static_cast<std::size_t>(std::max(1, count)), window));
+    emit candidatesReady(percept_id, annotation_->candidatesAt(
+                                         frame, percept_id.toStdString(),
+                                         static_cast<std::size_t>(std::max(1, count)), window));
   } catch (const std::exception& e) {
     emit annotationFailed(QString::fromUtf8(e.what()));
   }
@@ -258,8 +269,28 @@ void ReplayWorker::annotate(std::size_t frame, const QString& percept_id,
     return;
   }
   try {
-    emit frameAnnotated(
-        generation_, annotation_->decide(*system_, percept_id.toStdString(), shown, chosen, k_s));
+    SnapshotPtr snapshot =
+        annotation_->decideAt(*system_, frame, percept_id.toStdString(), shown, chosen, k_s);
+    if (snapshot) {
+      emit frameAnnotated(generation_, std::move(snapshot));
+    } else {
+      emit pastFrameLabelled(frame, percept_id);
+    }
+  } catch (const std::exception& e) {
+    emit annotationFailed(QString::fromUtf8(e.what()));
+  }
+  reportCounts();
+}
+
+void ReplayWorker::labelClass(const learning::ClassLabel& label) {
+  if (!annotation_) {
+    emit annotationFailed(tr("Open a label store first (Annotate ▸ Label store…)"));
+    return;
+  }
+  try {
+    annotation_->labelClass(label);
+    emit classLabelled(QString::fromStdString(label.percept_id),
+                       QString::fromStdString(label.label));
   } catch (const std::exception& e) {
     emit annotationFailed(QString::fromUtf8(e.what()));
   }

@@ -44,6 +44,7 @@ class ReplayWorker : public WorkerBase {
   void setSpeed(double speed) override;
   /// The matcher of the next frame, and of every run after a restart.
   void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) override;
+  void setClassifier(std::shared_ptr<const classification::Classifier> classifier) override;
 
   /// Annotation (ReplayController's documentation says what each does).
   void openLabelStore(const QString& path,
@@ -52,6 +53,7 @@ class ReplayWorker : public WorkerBase {
                          double window_k_s) override;
   void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
                 const std::optional<std::string>& chosen, double k_s) override;
+  void labelClass(const learning::ClassLabel& label) override;
   void undoAnnotation() override;
   void redoAnnotation() override;
 

@@ -17,6 +17,7 @@
 #include <anchorlab/anchoring/matcher_io.hpp>
 #include <anchorlab/ui/confusion_matrix_view.hpp>
 #include <anchorlab/ui/label_store_list.hpp>
+#include <anchorlab/ui/classifier_training_panel.hpp>
 #include <anchorlab/ui/training_chart.hpp>
 #include <anchorlab/ui/training_dialog.hpp>
 #include <anchorlab/ui/training_job.hpp>
@@ -37,7 +38,7 @@ QString qt(const std::string& text) {
 
 TrainingDialog::TrainingDialog(QWidget* parent)
     : QDialog(parent), job_(new TrainingJob(this)), results_model_(new TrainingResultsModel(this)) {
-  setWindowTitle(tr("Train matcher"));
+  setWindowTitle(tr("Train matcher and classifier"));
   use_button_ = new QPushButton(tr("Use this model"));
   use_button_->setObjectName(QStringLiteral("use_model_button"));
   use_button_->setToolTip(tr("Swap the running matcher for the selected model at the next frame"));
@@ -95,15 +96,30 @@ QWidget* TrainingDialog::buildInputs() {
   run_row->addWidget(progress_bar_, 1);
   run_row->addWidget(cancel_button_);
 
+  classifier_panel_ = new ClassifierTrainingPanel;
+  classifier_panel_->setObjectName(QStringLiteral("classifier_panel"));
+  auto* classifier_box = new QGroupBox(tr("Classifier, from the stores' class labels"));
+  auto* classifier_layout = new QVBoxLayout(classifier_box);
+  classifier_layout->addWidget(classifier_panel_);
+
+  auto* matcher_box = new QGroupBox(tr("Matcher, from the stores' decisions"));
+  auto* matcher_layout = new QVBoxLayout(matcher_box);
+  matcher_layout->addWidget(options_);
+  matcher_layout->addLayout(run_row);
+  matcher_layout->addWidget(status_label_);
+
   auto* inputs = new QWidget;
   auto* layout = new QVBoxLayout(inputs);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(stores_box, 1);
-  layout->addWidget(options_);
-  layout->addLayout(run_row);
-  layout->addWidget(status_label_);
+  layout->addWidget(classifier_box);
+  layout->addWidget(matcher_box);
 
   connect(train_button_, &QPushButton::clicked, this, &TrainingDialog::startTraining);
+  connect(classifier_panel_, &ClassifierTrainingPanel::trainRequested, this,
+          [this] { classifier_panel_->train(stores_->paths()); });
+  connect(classifier_panel_, &ClassifierTrainingPanel::classifierChosen, this,
+          &TrainingDialog::classifierChosen);
   connect(cancel_button_, &QPushButton::clicked, this, &TrainingDialog::cancelTraining);
   connect(stores_, &LabelStoreList::changed, this, &TrainingDialog::updateButtons);
   connect(options_, &TrainingOptions::changed, this, &TrainingDialog::updateButtons);

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include <anchorlab/anchoring/matcher.hpp>
+#include <anchorlab/classification/classifier.hpp>
 #include <anchorlab/learning/training_run.hpp>
 
 class QLabel;
@@ -15,6 +16,7 @@ class QTableView;
 
 namespace anchorlab::ui {
 
+class ClassifierTrainingPanel;
 class ConfusionMatrixView;
 class LabelStoreList;
 class TrainingChart;
@@ -22,7 +24,8 @@ class TrainingJob;
 class TrainingOptions;
 class TrainingResultsModel;
 
-/// Retrains the matcher from label stores (issue 7): choose stores, kinds and feature sets and
+/// Retrains the matcher from label stores (issue 7) and trains the feature classifier from
+/// their class labels (ClassifierTrainingPanel, issue 17): choose stores, kinds and feature sets and
 /// the evaluation (the paper's 70/30 split with a seed, or seeded k-fold cross-validation), then
 /// Train. Training runs on a worker thread (TrainingJob) with a progress bar and Cancel, which
 /// takes effect between two models; the GUI thread never waits for it while the dialog lives. The
@@ -71,6 +74,10 @@ class TrainingDialog : public QDialog {
   /// one-line description for the status bar. Emitted on the GUI thread; the matcher is not
   /// changed afterwards and may be used from any thread.
   void modelChosen(std::shared_ptr<const anchoring::Matcher> matcher, QString description);
+  /// "Use this classifier" (the classifier part, ClassifierTrainingPanel): classify the
+  /// percepts with it from the next frame on.
+  void classifierChosen(std::shared_ptr<const anchorlab::classification::Classifier> classifier,
+                        QString description);
 
  protected:
   void reject() override;
@@ -96,6 +103,7 @@ class TrainingDialog : public QDialog {
   TrainingJob* job_;
   TrainingResultsModel* results_model_;
   LabelStoreList* stores_;
+  ClassifierTrainingPanel* classifier_panel_;
   TrainingOptions* options_;
   QPushButton* train_button_;
   QPushButton* cancel_button_;

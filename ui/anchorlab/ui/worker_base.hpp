@@ -38,6 +38,9 @@ class WorkerBase : public QObject {
   virtual void setQuery(const QString& goal) = 0;
   virtual void setSpeed(double speed) = 0;
   virtual void setMatcher(std::shared_ptr<const anchoring::Matcher> matcher) = 0;
+  /// Classifies from the next frame on with `classifier`; classifierChanged or
+  /// annotationFailed (a source whose percepts are not classified here) answer.
+  virtual void setClassifier(std::shared_ptr<const classification::Classifier> classifier) = 0;
 
   virtual void openLabelStore(const QString& path,
                               const pipeline::AnnotationSession::Params& params) = 0;
@@ -45,6 +48,9 @@ class WorkerBase : public QObject {
                                  double window_k_s) = 0;
   virtual void annotate(std::size_t frame, const QString& percept_id, const CandidateList& shown,
                         const std::optional<std::string>& chosen, double k_s) = 0;
+  /// Stores `label` (a segment's class) in the open label store; classLabelled or
+  /// annotationFailed answer.
+  virtual void labelClass(const learning::ClassLabel& label) = 0;
   virtual void undoAnnotation() = 0;
   virtual void redoAnnotation() = 0;
   /// While playing, stop at each frame with a pair whose score is within `margin` of the
@@ -61,10 +67,15 @@ class WorkerBase : public QObject {
   void queryAnswered(QString goal, QStringList answers, QString error);
   void playingChanged(bool playing);
   void matcherChanged(QString description);
+  void classifierChanged(QString description);
   void labelStoreOpened(QString path);
   void annotationFailed(QString message);
   void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
   void frameAnnotated(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
+  /// A decision about a frame before the newest was stored; the anchors were not re-decided.
+  void pastFrameLabelled(qulonglong frame, QString percept_id);
+  /// A class label was stored.
+  void classLabelled(QString percept_id, QString label);
   void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
                                bool can_redo);
   void stoppedAtUncertain(quint64 generation, qulonglong frame, QString percept_id);
