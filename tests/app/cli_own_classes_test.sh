@@ -68,6 +68,15 @@ check "the sidecar names the store" contains "$work/own.yml.meta.json" "labels.s
 "$anchorlab" train-classifier --labels "$store" --evaluate "$work/own.yml" >"$work/eval.out" 2>&1
 check "the saved model evaluates on the store" contains "$work/eval.out" "on 36 segments: accuracy"
 
+# Anchoring with it: every anchor is named with the user's classes (or object, unknown).
+"$anchorlab" run --scenario simple-occlusion --no-reasoning --classifier "feature:$work/own.yml" --report "$work/own-run.json" >"$work/own-run.out" 2>"$work/own-run.err"
+check "a run with the user's classifier exits 0" [ $? -eq 0 ]
+check "it warns of nothing" [ ! -s "$work/own-run.err" ]
+check "its anchors carry the user's classes" "$python" -c "
+import json, sys; d = json.load(open('$work/own-run.json'))
+classes = {a['class'] for a in d['frames'][-1]['anchors']}
+print(sorted(classes)); sys.exit(0 if classes and classes <= {'mug', 'plate', 'tomato', 'object'} else 1)"
+
 # Bad stores: one line each, nothing written.
 "$anchorlab" labels "$work/none.sqlite" >/dev/null 2>&1
 "$anchorlab" train-classifier --labels "$work/none.sqlite" --out "$work/none.yml" >"$work/none.out" 2>"$work/none.err"

@@ -112,6 +112,41 @@ std::vector<float> featuresOf(const LabelledSegment& segment) {
 
 }  // namespace
 
+namespace {
+
+// The novelty model's standardization and centres, fitted to the segments at `indices`.
+NoveltyModel fitCentres(const std::vector<LabelledSegment>& segments,
+                        const std::vector<std::size_t>& indices) {
+  std::vector<std::vector<float>> features;
+  std::vector<std::string> labels;
+  for (const std::size_t index : indices) {
+    std::vector<float> row = featuresOf(segments.at(index));
+    row.resize(kNoveltyFeatureCount);
+    features.push_back(std::move(row));
+    labels.push_back(segments.at(index).label);
+  }
+  return fitNovelty(features, labels);
+}
+
+// Appends, for each segment at `indices`, its distance to `model`'s centres and the confidence
+// of `classifier`'s most likely label.
+void collectEvidence(const FeatureClassifier& classifier, const NoveltyModel& model,
+                     const std::vector<LabelledSegment>& segments,
+                     const std::vector<std::size_t>& indices, std::vector<double>& distances,
+                     std::vector<double>& confidences) {
+  for (const std::size_t index : indices) {
+    const std::vector<float> held = featuresOf(segments.at(index));
+    distances.push_back(model.distance(held));
+    double top = 0.0;
+    for (const auto& [label, p] : classifier.classifyFeatures(held)) {
+      top = std::max(top, p);
+    }
+    confidences.push_back(top);
+  }
+}
+
+}  // namespace
+
 NoveltyModel fitNoveltyModel(const FeatureClassifier& classifier,
                              const std::vector<LabelledSegment>& segments,
                              const std::vector<std::size_t>& train,
@@ -120,25 +155,58 @@ NoveltyModel fitNoveltyModel(const FeatureClassifier& classifier,
     throw std::invalid_argument(
         "the unknown class needs training and held-out segments to calibrate on");
   }
-  std::vector<std::vector<float>> features;
-  std::vector<std::string> labels;
-  for (const std::size_t index : train) {
-    std::vector<float> row = featuresOf(segments.at(index));
-    row.resize(kNoveltyFeatureCount);
-    features.push_back(std::move(row));
-    labels.push_back(segments.at(index).label);
-  }
-  NoveltyModel model = fitNovelty(features, labels);
+  NoveltyModel model = fitCentres(segments, train);
   std::vector<double> distances;
   std::vector<double> confidences;
-  for (const std::size_t index : held_out) {
-    const std::vector<float> held = featuresOf(segments.at(index));
-    distances.push_back(model.distance(held));
-    double top = 0.0;
-    for (const auto& [label, p] : classifier.classifyFeatures(held)) {
-      top = std::max(top, p);
+  collectEvidence(classifier, model, segments, held_out, distances, confidences);
+  calibrateNovelty(model, std::move(distances), std::move(confidences));
+  return model;
+}
+
+NoveltyModel fitNoveltyModelCrossValidated(const FeatureClassifier& classifier,
+                                           const std::vector<LabelledSegment>& segments,
+                                           const std::vector<std::size_t>& train,
+                                           const std::vector<std::size_t>& held_out,
+                                           const std::vector<std::string>& labels,
+                                           const ForestParams& params, int folds,
+                                           std::uint64_t seed) {
+  if (train.empty() || held_out.empty() || folds < 2) {
+    throw std::invalid_argument(
+        "the unknown class needs training and held-out segments and two folds to calibrate on");
+  }
+  NoveltyModel model = fitCentres(segments, train);
+  std::vector<double> distances;
+  std::vector<double> confidences;
+  collectEvidence(classifier, model, segments, held_out, distances, confidences);
+  // Folds of the training part, each label dealt round them after a seeded shuffle.
+  std::map<std::string, std::vector<std::size_t>> by_label;
+  for (const std::size_t index : train) {
+    by_label[segments.at(index).label].push_back(index);
+  }
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<std::size_t>> fold_members(static_cast<std::size_t>(folds));
+  std::size_t dealt = 0;
+  for (auto& [label, members] : by_label) {
+    for (std::size_t i = members.size(); i > 1; --i) {
+      std::swap(members[i - 1], members[rng() % i]);
     }
-    confidences.push_back(top);
+    for (const std::size_t index : members) {
+      fold_members[dealt++ % fold_members.size()].push_back(index);
+    }
+  }
+  for (std::size_t f = 0; f < fold_members.size(); ++f) {
+    std::vector<std::size_t> rest;
+    for (std::size_t g = 0; g < fold_members.size(); ++g) {
+      if (g != f) {
+        rest.insert(rest.end(), fold_members[g].begin(), fold_members[g].end());
+      }
+    }
+    if (fold_members[f].empty() || rest.empty()) {
+      continue;
+    }
+    const auto fold_classifier = trainFeatureClassifier(segments, rest, labels, params);
+    collectEvidence(*fold_classifier, fitCentres(segments, rest), segments, fold_members[f],
+                    distances, confidences);
   }
   calibrateNovelty(model, std::move(distances), std::move(confidences));
   return model;
@@ -209,8 +277,13 @@ HeldOutTraining trainWithHeldOut(const std::vector<LabelledSegment>& segments,
   result.metrics = evaluateClassifier(*result.classifier, segments, result.split.test, result.labels);
   result.classify_ms = std::chrono::duration<double, std::milli>(Clock::now() - test_start).count() /
                        static_cast<double>(result.split.test.size());
+  // A person's few labels leave few held-out segments, and the thresholds' quantiles of a few
+  // dozen are their extremes: then the training part's out-of-fold answers count too.
   result.classifier->setNovelty(
-      fitNoveltyModel(*result.classifier, segments, result.split.train, result.split.test));
+      result.split.test.size() < kCrossValidatedCalibrationBelow
+          ? fitNoveltyModelCrossValidated(*result.classifier, segments, result.split.train,
+                                          result.split.test, result.labels, params, 5, seed)
+          : fitNoveltyModel(*result.classifier, segments, result.split.train, result.split.test));
   result.with_unknown =
       evaluateClassifier(*result.classifier, segments, result.split.test, result.labels);
   return result;

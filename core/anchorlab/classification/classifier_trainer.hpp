@@ -83,12 +83,31 @@ struct HeldOutTraining {
 };
 
 /// Trains on `train_fraction` of each label's segments (stratifiedSplit with `seed`) and
-/// measures on the rest. Throws std::invalid_argument for fewer than two labels or no
+/// measures on the rest; the unknown class is calibrated on the rest, and with fewer than
+/// kCrossValidatedCalibrationBelow of them on the training part's out-of-fold answers too. Throws std::invalid_argument for fewer than two labels or no
 /// held-out segment (each label needs two segments for one to be held out), plus what
 /// trainFeatureClassifier and fitNoveltyModel throw.
 HeldOutTraining trainWithHeldOut(const std::vector<LabelledSegment>& segments,
                                  double train_fraction, std::uint64_t seed,
                                  const ForestParams& params);
+
+/// As fitNoveltyModel, with more evidence for the thresholds: besides the held-out segments'
+/// distances and confidences, those of each training segment answered by a forest and centres
+/// fitted without its fold (`folds` stratified folds of `train`, dealt after a shuffle by
+/// `seed`, forests with `params` over `labels`). For small training sets, whose held-out part
+/// is too small to estimate a 99.5 % quantile. Throws std::invalid_argument for empty parts or
+/// fewer than two folds.
+NoveltyModel fitNoveltyModelCrossValidated(const FeatureClassifier& classifier,
+                                           const std::vector<LabelledSegment>& segments,
+                                           const std::vector<std::size_t>& train,
+                                           const std::vector<std::size_t>& held_out,
+                                           const std::vector<std::string>& labels,
+                                           const ForestParams& params, int folds,
+                                           std::uint64_t seed);
+
+/// trainWithHeldOut calibrates the unknown class cross-validated (5 folds) when fewer held-out
+/// segments than this are left.
+inline constexpr std::size_t kCrossValidatedCalibrationBelow = 200;
 
 /// The most likely label of a distribution (the first of equals in label order), or "" when
 /// it is empty.
