@@ -95,6 +95,10 @@ std::shared_ptr<FeatureClassifier> trainFeatureClassifier(
   // Categorical responses: a classification forest, not a regression one.
   cv::Mat var_type(kFeatureCount + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
   var_type.at<std::uint8_t>(kFeatureCount) = cv::ml::VAR_CATEGORICAL;
+  // OpenCV draws the trees' bootstrap samples and split candidates from the thread's global
+  // generator: start it from its initial state, so a forest depends on its segments only, not
+  // on what the process trained before.
+  cv::theRNG() = cv::RNG();
   forest->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses, cv::noArray(),
                                           cv::noArray(), cv::noArray(), var_type));
   return std::make_shared<FeatureClassifier>(forest, std::move(labels), "trained in memory");

@@ -269,7 +269,8 @@ json frameJson(const Snapshot& snapshot, const std::vector<std::string>& truth_i
     percepts.push_back({{"id", outcome.percept_id},
                         {"truth_id", outcome.truth_id ? json(*outcome.truth_id) : json(nullptr)},
                         {"anchor", outcome.anchor_id},
-                        {"action", anchoring::anchoringActionName(outcome.action)}});
+                        {"action", anchoring::anchoringActionName(outcome.action)},
+                        {"size", {outcome.size_m.x(), outcome.size_m.y(), outcome.size_m.z()}}});
     if (outcome.truth_id) {
       truth[*outcome.truth_id] = outcome.anchor_id;
     }
@@ -328,6 +329,13 @@ Snapshot snapshotFromJson(const json& document, const std::string& source) {
                                    optionalString(percept.at("truth_id")),
                                    percept.at("anchor").get<std::string>(),
                                    actionFrom(percept.at("action").get<std::string>())});
+      // Older nodes send no size.
+      if (const auto size = percept.find("size"); size != percept.end()) {
+        const std::vector<double> extents = size->get<std::vector<double>>();
+        if (extents.size() == 3) {
+          snapshot.percepts.back().size_m = {extents[0], extents[1], extents[2]};
+        }
+      }
     }
     for (const json& anchor : document.at("anchors")) {
       snapshot.anchors.push_back(anchorFrom(anchor));
