@@ -95,7 +95,7 @@ expect_tc_error() {  # expect_tc_error NAME EXPECTED-TEXT ARGS...
   check "train-classifier $name: one line" one_line "$work/err"
   check "train-classifier $name: no model written" [ ! -e "$work/tc_new.yml" ]
 }
-expect_tc_error "no input" "give --scenario and / or --segments"
+expect_tc_error "no input" "give --scenario, --segments and / or --labels"
 expect_tc_error "bad variants" "--variants: expected a whole number" --scenario simple-occlusion --variants 0
 expect_tc_error "bad seed" "--seed: expected a whole number" --scenario simple-occlusion --seed minus
 expect_tc_error "unknown scenario" "no-such-game" --scenario no-such-game
