@@ -176,6 +176,7 @@ add_library(anchorlab_cloud STATIC
   anchorlab/cloud/pcd_sequence_writer.cpp
   anchorlab/cloud/pcd_sequence_source.cpp
   anchorlab/cloud/segment_support.cpp
+  anchorlab/cloud/surface_normals.cpp
   anchorlab/cloud/organized_segmenter.cpp
   anchorlab/cloud/organized_plane_finder.cpp
   anchorlab/cloud/naive_segmenter.cpp)

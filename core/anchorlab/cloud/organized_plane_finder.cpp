@@ -1,11 +1,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include <pcl/features/integral_image_normal.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 
 #include <anchorlab/cloud/organized_plane_finder.hpp>
 #include <anchorlab/cloud/segment_support.hpp>
+#include <anchorlab/cloud/surface_normals.hpp>
 
 namespace anchorlab::cloud {
 
@@ -44,13 +44,7 @@ std::vector<perception::PlaneCandidate> OrganizedPlaneFinder::planes(
   if (valid < 50) {
     return {};
   }
-  auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
-  pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  estimation.setNormalEstimationMethod(estimation.AVERAGE_3D_GRADIENT);
-  estimation.setMaxDepthChangeFactor(params_.normal_max_depth_change_factor);
-  estimation.setNormalSmoothingSize(params_.normal_smoothing_size);
-  estimation.setInputCloud(cloud);
-  estimation.compute(*normals);
+  const pcl::PointCloud<pcl::Normal>::Ptr normals = estimateNormals(cloud, params_);
 
   pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> segmentation;
   // Few inliers suffice on the coarse grid: what makes a support is its area, which

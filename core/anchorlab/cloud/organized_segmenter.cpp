@@ -4,13 +4,13 @@
 #include <limits>
 #include <numeric>
 
-#include <pcl/features/integral_image_normal.h>
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
 #include <pcl/segmentation/organized_connected_component_segmentation.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 #include <pcl/segmentation/plane_refinement_comparator.h>
 
 #include <anchorlab/cloud/organized_segmenter.hpp>
+#include <anchorlab/cloud/surface_normals.hpp>
 #include <anchorlab/common/stopwatch.hpp>
 
 namespace anchorlab::cloud {
@@ -91,19 +91,8 @@ Eigen::Vector3f localSupportPlane(const sensing::RgbdFrame& frame, const cv::Rec
 
 // The image rectangle of the valid points within sqrt(`reach2`) of the camera (empty: none).
 cv::Rect reachWindow(const sensing::RgbdFrame& frame, float reach2) {
-  int u_min = frame.points.cols, v_min = frame.points.rows, u_max = -1, v_max = -1;
-  for (int v = 0; v < frame.points.rows; ++v) {
-    const cv::Vec3f* row = frame.points.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < frame.points.cols; ++u) {
-      if (row[u].dot(row[u]) <= reach2) {
-        u_min = std::min(u_min, u);
-        u_max = std::max(u_max, u);
-        v_min = std::min(v_min, v);
-        v_max = std::max(v_max, v);
-      }
-    }
-  }
-  return u_max < 0 ? cv::Rect() : cv::Rect(u_min, v_min, u_max - u_min + 1, v_max - v_min + 1);
+  // NaN compares false: invalid points are never within reach.
+  return windowOf(frame, [reach2](const cv::Vec3f& p) { return p.dot(p) <= reach2; });
 }
 
 }  // namespace
@@ -229,13 +218,7 @@ perception::SegmentationResult OrganizedSegmenter::run(
   const int step = std::max(1, params_.plane_decimation);
   const Cloud::Ptr coarse = step > 1 ? decimate(*cloud, step) : cloud;
   start = Clock::now();
-  auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
-  pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  estimation.setNormalEstimationMethod(estimation.AVERAGE_3D_GRADIENT);
-  estimation.setMaxDepthChangeFactor(params_.normal_max_depth_change_factor);
-  estimation.setNormalSmoothingSize(params_.normal_smoothing_size);
-  estimation.setInputCloud(coarse);
-  estimation.compute(*normals);
+  const pcl::PointCloud<pcl::Normal>::Ptr normals = estimateNormals(coarse, params_);
   result.stage_ms.emplace_back("normals", msSince(start));
 
   start = Clock::now();

@@ -51,28 +51,18 @@ cv::Rect workspaceWindow(const Workspace& workspace, const sensing::RgbdFrame& f
   const Eigen::Vector3f translation = frame.camera_to_target.translation().cast<float>();
   const Eigen::Array3f low = workspace.min_m.cast<float>().array();
   const Eigen::Array3f high = workspace.max_m.cast<float>().array();
-  int u_min = image.width, v_min = image.height, u_max = -1, v_max = -1;
-  for (int v = 0; v < image.height; ++v) {
-    const cv::Vec3f* row = frame.points.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < image.width; ++u) {
-      if (!std::isfinite(row[u][2])) {
-        continue;
-      }
-      const Eigen::Array3f q =
-          (rotation * Eigen::Vector3f(row[u][0], row[u][1], row[u][2]) + translation).array();
-      if ((q >= low).all() && (q <= high).all()) {
-        u_min = std::min(u_min, u);
-        u_max = std::max(u_max, u);
-        v_min = std::min(v_min, v);
-        v_max = std::max(v_max, v);
-      }
+  const cv::Rect inside = windowOf(frame, [&](const cv::Vec3f& p) {
+    if (!std::isfinite(p[2])) {
+      return false;
     }
-  }
-  if (u_max < 0) {
+    const Eigen::Array3f q = (rotation * Eigen::Vector3f(p[0], p[1], p[2]) + translation).array();
+    return (q >= low).all() && (q <= high).all();
+  });
+  if (inside.empty()) {
     return {};
   }
-  const cv::Rect window(u_min - margin_px, v_min - margin_px, u_max - u_min + 1 + 2 * margin_px,
-                        v_max - v_min + 1 + 2 * margin_px);
+  const cv::Rect window(inside.x - margin_px, inside.y - margin_px,
+                        inside.width + 2 * margin_px, inside.height + 2 * margin_px);
   return window & image;
 }
 

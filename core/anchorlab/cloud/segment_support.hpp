@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -24,6 +25,25 @@ double countScale(const sensing::RgbdFrame& frame);
 /// Whether the point `p` (optical frame) lies in `workspace` for `frame`.
 bool inWorkspace(const Workspace& workspace, const sensing::RgbdFrame& frame,
                  const Eigen::Vector3d& p);
+
+/// The image rectangle of the points of `frame` for which `inside(point)` holds (optical frame,
+/// metres; invalid points are NaN); empty when it holds for none.
+template <typename Inside>
+cv::Rect windowOf(const sensing::RgbdFrame& frame, Inside inside) {
+  int u_min = frame.points.cols, v_min = frame.points.rows, u_max = -1, v_max = -1;
+  for (int v = 0; v < frame.points.rows; ++v) {
+    const cv::Vec3f* row = frame.points.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < frame.points.cols; ++u) {
+      if (inside(row[u])) {
+        u_min = std::min(u_min, u);
+        u_max = std::max(u_max, u);
+        v_min = std::min(v_min, v);
+        v_max = std::max(v_max, v);
+      }
+    }
+  }
+  return u_max < 0 ? cv::Rect() : cv::Rect(u_min, v_min, u_max - u_min + 1, v_max - v_min + 1);
+}
 
 /// The image rectangle holding every valid point of `frame` inside `workspace`, grown by
 /// `margin_px` and clipped to the image; the whole image when the box does not apply to the
