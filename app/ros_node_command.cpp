@@ -164,7 +164,9 @@ int runNode(const QCommandLineParser& parser) {
     }
     printWarnings(camera.warnings());
     idle_since = std::chrono::steady_clock::now();
-    annotation.beforeFrame(system);
+    for (const std::string& correction : annotation.beforeFrame(system)) {
+      std::printf("anchorlab ros: %s (a decision about an earlier frame)\n", correction.c_str());
+    }
     last = runner.process(std::move(frame));
     annotation.afterFrame(runner.lastFrame().percepts, runner.lastDecision(), last);
     printWarnings(last->warnings);

@@ -60,6 +60,11 @@ class AnchoringSystem {
   const PermanentWorldModel& world() const { return world_; }
   /// Track functionality: the inference system's belief about a not-observed anchor.
   void track(const std::string& anchor_id, const TrackBelief& belief);
+  /// A person's correction from the next frame on: anchor `from` is `into`
+  /// (PermanentWorldModel::mergeInto).
+  void mergeAnchor(const std::string& from, const std::string& into) {
+    world_.mergeInto(from, into);
+  }
 
   /// The best `count` anchors for `percept` at `time_s`, best score first, with their
   /// similarities. With `window_k_s`, only anchors last seen within [time_s − k, time_s].

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include <anchorlab/anchoring/permanent_world_model.hpp>
@@ -109,6 +111,44 @@ std::vector<const Anchor*> PermanentWorldModel::seenWithin(double time_s, double
     }
   }
   return result;
+}
+
+void PermanentWorldModel::mergeInto(const std::string& from, const std::string& into) {
+  if (from == into) {
+    throw std::invalid_argument("cannot merge anchor '" + from + "' into itself");
+  }
+  const std::size_t source_index = indexOf(from);
+  const std::size_t target_index = indexOf(into);
+  Anchor& target = anchors_[target_index];
+  const Anchor& source = anchors_[source_index];
+  std::deque<Percept> history;
+  std::merge(target.history.begin(), target.history.end(), source.history.begin(),
+             source.history.end(), std::back_inserter(history),
+             [](const Percept& a, const Percept& b) { return a.time_s < b.time_s; });
+  while (history.size() > params_.history_length) {
+    history.pop_front();
+  }
+  target.history = std::move(history);
+  target.observation_count += source.observation_count;
+  target.created_s = std::min(target.created_s, source.created_s);
+  if (source.last_observed_s > target.last_observed_s) {
+    target.last_observed_s = source.last_observed_s;
+    target.latest = source.latest;
+    target.state = source.state;
+    target.belief = source.belief;
+    target.velocity_m_s = source.velocity_m_s;
+    target.merged_with = source.merged_with;
+    features_[target_index] = features_[source_index];
+  }
+  anchors_.erase(anchors_.begin() + static_cast<std::ptrdiff_t>(source_index));
+  features_.erase(features_.begin() + static_cast<std::ptrdiff_t>(source_index));
+  index_by_id_.clear();
+  for (std::size_t i = 0; i < anchors_.size(); ++i) {
+    index_by_id_[anchors_[i].id] = i;
+    if (anchors_[i].merged_with == from) {
+      anchors_[i].merged_with = into;
+    }
+  }
 }
 
 std::size_t PermanentWorldModel::indexOf(const std::string& id) const {

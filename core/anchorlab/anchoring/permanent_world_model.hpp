@@ -38,6 +38,12 @@ class PermanentWorldModel {
   /// Anchor::merged_with). Throws std::out_of_range for an unknown id.
   void setMotion(const std::string& id, const Eigen::Vector3d& velocity_m_s,
                  std::optional<std::string> merged_with);
+  /// A person's correction: anchor `from` was object `into` all along. `into` takes `from`'s
+  /// percepts (the histories joined in time order, the counts added, the earlier creation), and
+  /// its newest observation, state and belief when they are newer than its own; `from` is
+  /// removed (its id is not reused). Throws std::out_of_range for an unknown id,
+  /// std::invalid_argument when they are the same.
+  void mergeInto(const std::string& from, const std::string& into);
   /// Marks every anchor not observed at `time_s` and without a belief from `time_s` as lost.
   void settleStates(double time_s);
 

@@ -123,8 +123,10 @@ AnnotationReply replyFromJson(const json& document, const std::string& source) {
 
 AnnotationServer::AnnotationServer() : session_(AnnotationSession::Params{}) {}
 
-void AnnotationServer::beforeFrame(const anchoring::AnchoringSystem& system) {
+std::vector<std::string> AnnotationServer::beforeFrame(anchoring::AnchoringSystem& system) {
+  std::vector<std::string> corrections = session_.applyCorrections(system);
   session_.beforeFrame(system);
+  return corrections;
 }
 
 void AnnotationServer::afterFrame(std::vector<anchoring::Percept> percepts,

@@ -79,7 +79,10 @@ class AnnotationServer {
 
   /// Whether a monitor froze the system (then the owner takes no new frames).
   bool frozen() const { return frozen_; }
-  void beforeFrame(const anchoring::AnchoringSystem& system);
+  /// Applies the corrections of decisions about earlier frames (AnnotationSession::
+  /// applyCorrections) and keeps `system` as it is before its next frame. Returns one line per
+  /// correction applied.
+  std::vector<std::string> beforeFrame(anchoring::AnchoringSystem& system);
   void afterFrame(std::vector<anchoring::Percept> percepts, anchoring::FrameDecision decision,
                   std::shared_ptr<const Snapshot> snapshot);
   /// Does `request` on `system`; never throws: a bad request is a reply with ok false.

@@ -96,6 +96,11 @@ AnnotationSession::PastFrame AnnotationSession::keepFrame() const {
     }
     kept.last_seen_s.push_back(std::move(seen));
   }
+  // What the frame ended as, the annotations of it included.
+  for (const PerceptOutcome& outcome : snapshot_->percepts) {
+    kept.anchor_ids.push_back(outcome.anchor_id);
+    kept.acquired.push_back(outcome.action == anchoring::AnchoringAction::kAcquire);
+  }
   return kept;
 }
 
@@ -175,7 +180,38 @@ std::shared_ptr<const Snapshot> AnnotationSession::decideAt(
                                 std::to_string(frame + 1));
   }
   record(frame, kept->time_s, percept_id, shown, chosen, k_s);
+  const auto index = static_cast<std::size_t>(
+      std::find(kept->percept_ids.begin(), kept->percept_ids.end(), percept_id) -
+      kept->percept_ids.begin());
+  if (chosen && index < kept->anchor_ids.size() && kept->acquired[index] &&
+      kept->anchor_ids[index] != *chosen) {
+    done_.back().merge = std::make_pair(kept->anchor_ids[index], *chosen);
+  }
   return nullptr;
+}
+
+std::string AnnotationSession::pendingCorrection() const {
+  if (done_.empty() || !done_.back().merge || done_.back().merge_applied) {
+    return {};
+  }
+  return done_.back().merge->first + " is " + done_.back().merge->second;
+}
+
+std::vector<std::string> AnnotationSession::applyCorrections(anchoring::AnchoringSystem& system) {
+  std::vector<std::string> applied;
+  for (Made& made : done_) {
+    if (!made.merge || made.merge_applied) {
+      continue;
+    }
+    made.merge_applied = true;  // once: if either anchor is gone, there is nothing to merge
+    const auto& [from, into] = *made.merge;
+    if (system.world().find(from) && system.world().find(into)) {
+      system.mergeAnchor(from, into);
+      applied.push_back(from + " is " + into + " from frame " +
+                        std::to_string(system.frameCount() + 1) + " on");
+    }
+  }
+  return applied;
 }
 
 void AnnotationSession::record(std::size_t frame, double time_s, const std::string& percept_id,
@@ -262,6 +298,7 @@ AnnotationSession::Change AnnotationSession::redo(anchoring::AnchoringSystem& sy
   }
   Made made = undone_.back();
   store(made);
+  made.merge_applied = false;  // a correction undone before it applied applies again
   undone_.pop_back();
   done_.push_back(made);
   change.done = true;

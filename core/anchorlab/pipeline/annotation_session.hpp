@@ -19,8 +19,10 @@ namespace anchorlab::pipeline {
 /// decision re-decides the frame — the chosen anchor re-acquired, or a new object acquired —
 /// and can be undone. For the `kPastFrames` frames before it, each percept's best
 /// `kPastCandidates` anchors are kept with the similarities they had then, so a decision about
-/// a frame seen a moment ago is stored with that frame's similarities; it does not re-decide
-/// the anchors of the frames since (it corrects the matcher once retrained). Every decision
+/// a frame seen a moment ago is stored with that frame's similarities. It does not re-decide
+/// the anchors of the frames since; where it says a percept the system acquired as a new
+/// anchor was an existing one, that correction applies from the next frame (applyCorrections:
+/// the new anchor is merged into the chosen one). Every decision
 /// goes to the label store in one transaction as it is made, so a killed process keeps all of
 /// them.
 ///
@@ -62,6 +64,13 @@ class AnnotationSession {
   /// for a node whose labels are stored where the person annotating runs (monitor mode).
   explicit AnnotationSession(Params params);
 
+  /// Applies the corrections of decisions about earlier frames not applied yet: each anchor
+  /// the system acquired for a percept a person said was another anchor is merged into that
+  /// one (AnchoringSystem::mergeAnchor), when both still exist. Call before beforeFrame.
+  /// Returns one line per correction applied ("cup-3 is cup-1 from frame 58 on").
+  std::vector<std::string> applyCorrections(anchoring::AnchoringSystem& system);
+  /// What the newest decision will correct from the next frame ("cup-3 is cup-1"), or empty.
+  std::string pendingCorrection() const;
   /// Keeps `system` as it is before its next frame. Call before every frame.
   void beforeFrame(const anchoring::AnchoringSystem& system);
   /// The frame just processed: its percepts (in snapshot order), the system's automatic
@@ -109,8 +118,11 @@ class AnnotationSession {
   /// std::invalid_argument for a label the store refuses, InputError when the write fails.
   std::int64_t labelClass(learning::ClassLabel label);
   /// As decide(), for `frame`. The newest frame is re-decided (its snapshot returned); for an
-  /// earlier kept frame only the labels are stored, with that frame's time and similarities,
-  /// and null is returned: the anchors of the frames since keep their decisions.
+  /// earlier kept frame the labels are stored, with that frame's time and similarities, and
+  /// null is returned: the anchors of the frames since keep their decisions, but a percept
+  /// the system acquired there as a new anchor and a person says was anchor A makes the new
+  /// anchor A from the next frame on (pendingCorrection, applyCorrections). Undone before the
+  /// next frame, the correction is dropped; after it, only the labels are removed.
   std::shared_ptr<const Snapshot> decideAt(anchoring::AnchoringSystem& system, std::size_t frame,
                                            const std::string& percept_id,
                                            const std::vector<anchoring::Candidate>& shown,
@@ -142,6 +154,10 @@ class AnnotationSession {
     learning::Decision labels;
     /// Set for a class label (then `labels` is empty and `decision_id` is its id).
     std::optional<learning::ClassLabel> class_label;
+    /// For a decision about an earlier frame: the anchor acquired there to merge (first) into
+    /// the chosen one (second) from the next frame, and whether that was done.
+    std::optional<std::pair<std::string, std::string>> merge;
+    bool merge_applied = false;
   };
   /// Stores `made` again (a redo) under a new id.
   void store(Made& made);
@@ -154,6 +170,9 @@ class AnnotationSession {
     std::vector<std::string> percept_ids;
     std::vector<std::vector<anchoring::Candidate>> candidates;
     std::vector<std::vector<double>> last_seen_s;
+    /// Per percept, the anchor it was given and whether it was acquired then.
+    std::vector<std::string> anchor_ids;
+    std::vector<bool> acquired;
   };
 
   std::size_t perceptIndex(const std::string& percept_id) const;

@@ -68,5 +68,34 @@ TEST(PermanentWorldModel, StatesSettlePerFrame) {
   EXPECT_STREQ(anchorStateName(AnchorState::kTracked), "tracked");
 }
 
+TEST(PermanentWorldModel, MergingAnAnchorIntoAnotherKeepsEveryPerceptAndTheNewest) {
+  PermanentWorldModel world;
+  world.acquire(test::makePercept("a", "cup", 0, {0, 0, 0}), 0.0);         // cup-1
+  world.acquire(test::makePercept("b", "ball", 200, {1, 0, 0}), 0.0);      // ball-1
+  world.acquire(test::makePercept("c", "cup", 0, {0.5, 0, 0}), 1.0);       // cup-2, a phantom
+  world.reacquire("cup-2", test::makePercept("c", "cup", 0, {0.6, 0, 0}), 2.0);
+  world.mergeInto("cup-2", "cup-1");
+  ASSERT_EQ(world.anchors().size(), 2u);
+  EXPECT_EQ(world.find("cup-2"), nullptr);
+  const Anchor* cup = world.find("cup-1");
+  ASSERT_NE(cup, nullptr);
+  EXPECT_EQ(cup->observation_count, 3u);
+  EXPECT_DOUBLE_EQ(cup->created_s, 0.0);
+  EXPECT_DOUBLE_EQ(cup->last_observed_s, 2.0);
+  EXPECT_DOUBLE_EQ(cup->latest.position_m.x(), 0.6);
+  ASSERT_EQ(cup->history.size(), 3u);
+  EXPECT_DOUBLE_EQ(cup->history[1].time_s, 1.0);
+  // The comparison features are the newest percept's, and indices stay right.
+  EXPECT_DOUBLE_EQ(world.features(0).position_m.x(), 0.6);
+  EXPECT_EQ(world.anchors()[0].id, "cup-1");
+  EXPECT_EQ(world.anchors()[1].id, "ball-1");
+  world.reacquire("ball-1", test::makePercept("b", "ball", 200, {1, 0, 0}), 3.0);
+  EXPECT_EQ(world.observedAt(3.0).at(0)->id, "ball-1");
+  // Ids are not reused.
+  EXPECT_EQ(world.acquire(test::makePercept("d", "cup", 0, {2, 0, 0}), 3.0).id, "cup-3");
+  EXPECT_THROW(world.mergeInto("cup-1", "cup-1"), std::invalid_argument);
+  EXPECT_THROW(world.mergeInto("cup-9", "cup-1"), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace anchorlab::anchoring

@@ -46,6 +46,7 @@ struct AnnotationSessionTest : ::testing::Test {
 
   /// Processes a frame the way the window's worker does.
   std::shared_ptr<const Snapshot> play(const std::vector<Percept>& percepts, double time_s) {
+    corrections = session->applyCorrections(system);
     session->beforeFrame(system);
     const anchoring::FrameDecision decision = system.process(percepts, time_s);
     auto snapshot = std::make_shared<const Snapshot>(makeSnapshot(system, percepts, decision, 0));
@@ -63,6 +64,7 @@ struct AnnotationSessionTest : ::testing::Test {
   }
 
   std::string path;
+  std::vector<std::string> corrections;
   AnchoringSystem system;
   std::optional<AnnotationSession> session;
 };
@@ -267,6 +269,59 @@ TEST_F(AnnotationSessionTest, ClassLabelsAreStoredAndUndoneLikeDecisions) {
 
   AnnotationSession storeless(AnnotationSession::Params{});
   EXPECT_THROW(storeless.labelClass(mug), std::logic_error);
+}
+
+TEST_F(AnnotationSessionTest, AnEarlierNewAnchorSaidToBeAnotherIsMergedFromTheNextFrame) {
+  play(cups(0.0, 0.0), 0.0);
+  // The cup jumps: the matcher makes a new anchor of it, and keeps it.
+  const auto jumped = play(cups(0.5, 1.0), 0.5);
+  ASSERT_EQ(jumped->percepts[0].anchor_id, "cup-2");
+  ASSERT_EQ(jumped->percepts[0].action, AnchoringAction::kAcquire);
+  play(cups(1.0, 1.01), 1.0);
+  const auto shown = session->candidatesAt(jumped->frame, "p0", 3, std::nullopt);
+  ASSERT_EQ(shown.size(), 1u);
+  ASSERT_EQ(shown[0].anchor_id, "cup-1");
+  // "It was cup-1": stored with frame 2's similarities, and cup-2 is cup-1 from the next frame.
+  EXPECT_EQ(session->decideAt(system, jumped->frame, "p0", shown, std::string("cup-1"), 5.0),
+            nullptr);
+  EXPECT_EQ(session->pendingCorrection(), "cup-2 is cup-1");
+  EXPECT_EQ(system.world().anchors().size(), 2u);  // nothing changes before the next frame
+  const auto next = play(cups(1.5, 1.02), 1.5);
+  ASSERT_EQ(corrections.size(), 1u);
+  EXPECT_EQ(corrections[0], "cup-2 is cup-1 from frame 4 on");
+  ASSERT_EQ(system.world().anchors().size(), 1u);
+  const anchoring::Anchor& cup = system.world().anchors()[0];
+  EXPECT_EQ(cup.id, "cup-1");
+  EXPECT_EQ(cup.observation_count, 4u);  // its own first one, cup-2's two, and this frame's
+  EXPECT_EQ(next->percepts[0].anchor_id, "cup-1");
+  EXPECT_EQ(next->percepts[0].action, AnchoringAction::kReacquire);
+  EXPECT_TRUE(session->pendingCorrection().empty());
+  // Undone now, the labels go; the merge has happened and stays.
+  EXPECT_TRUE(session->undo(system).done);
+  EXPECT_EQ(session->store().rowCount(), 0u);
+  play(cups(2.0, 1.03), 2.0);
+  EXPECT_TRUE(corrections.empty());
+  EXPECT_EQ(system.world().anchors().size(), 1u);
+}
+
+TEST_F(AnnotationSessionTest, ACorrectionUndoneBeforeTheNextFrameIsDropped) {
+  play(cups(0.0, 0.0), 0.0);
+  const auto jumped = play(cups(0.5, 1.0), 0.5);
+  play(cups(1.0, 1.01), 1.0);
+  const auto shown = session->candidatesAt(jumped->frame, "p0", 3, std::nullopt);
+  session->decideAt(system, jumped->frame, "p0", shown, std::string("cup-1"), 5.0);
+  session->undo(system);
+  EXPECT_TRUE(session->pendingCorrection().empty());
+  play(cups(1.5, 1.02), 1.5);
+  EXPECT_TRUE(corrections.empty());
+  EXPECT_EQ(system.world().anchors().size(), 2u);
+  // "A new object" about a re-acquire changes no anchor either: nothing to split from.
+  const auto reacquired = play(cups(2.0, 1.03), 2.0);
+  play(cups(2.5, 1.04), 2.5);
+  session->decideAt(system, reacquired->frame, "p0",
+                    session->candidatesAt(reacquired->frame, "p0", 3, std::nullopt),
+                    std::nullopt, 5.0);
+  EXPECT_TRUE(session->pendingCorrection().empty());
 }
 
 }  // namespace

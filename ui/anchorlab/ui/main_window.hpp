@@ -106,7 +106,8 @@ class MainWindow : public QMainWindow {
   /// While frozen, a frame was shown: the annotation panel follows it (the newest, or an
   /// earlier one from the timeline).
   void onFrozenFrameShown();
-  void onPastFrameLabelled(qulonglong frame, const QString& percept_id);
+  void onPastFrameLabelled(qulonglong frame, const QString& percept_id,
+                           const QString& correction);
   void onClassLabelled(const QString& percept_id, const QString& label);
   AnnotationPanel* annotationPanel() const { return annotation_panel_; }
 

@@ -353,15 +353,21 @@ void MainWindow::onClassLabelled(const QString& percept_id, const QString& label
           .arg(percept_id, label));
 }
 
-void MainWindow::onPastFrameLabelled(qulonglong frame, const QString& percept_id) {
+void MainWindow::onPastFrameLabelled(qulonglong frame, const QString& percept_id,
+                                     const QString& correction) {
   annotating_percept_.clear();
   camera_view_->setSelectedPercept({});
   annotation_panel_->setSegment({});
+  const QString stored =
+      tr("Labels of %1 in frame %2 stored with that frame's similarities.").arg(percept_id).arg(
+          frame + 1);
   annotation_panel_->showMessage(
-      tr("Labels of %1 in frame %2 stored with that frame's similarities. The anchors since "
-         "are not re-decided: retrain the matcher (Ctrl+T) to apply the correction")
-          .arg(percept_id)
-          .arg(frame + 1));
+      correction.isEmpty()
+          ? tr("%1 The anchors since are not re-decided: retrain the matcher (Ctrl+T) to apply "
+               "the correction")
+                .arg(stored)
+          : tr("%1 The anchors since are not re-decided; from the next frame on, %2").arg(
+                stored, correction));
 }
 
 void MainWindow::onFrozenFrameShown() {

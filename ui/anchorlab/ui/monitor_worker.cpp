@@ -262,7 +262,7 @@ void MonitorWorker::annotate(std::size_t frame, const QString& percept_id,
   if (const std::optional<pipeline::AnnotationReply> reply = ask(request)) {
     mirror(*reply);
     if (reply->changed && !reply->snapshot) {
-      emit pastFrameLabelled(frame, percept_id);
+      emit pastFrameLabelled(frame, percept_id, {});
     }
   }
 }

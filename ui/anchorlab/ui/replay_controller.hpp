@@ -160,8 +160,9 @@ class ReplayController : public QObject {
   /// The newest frame after an annotation, undo or redo.
   void frameAnnotated(std::shared_ptr<const anchorlab::pipeline::Snapshot> snapshot);
   /// A decision about `frame`, before the newest, was stored with that frame's similarities;
-  /// the anchors of the frames since were not re-decided.
-  void pastFrameLabelled(qulonglong frame, QString percept_id);
+  /// the anchors of the frames since were not re-decided. `correction` ("cup-3 is cup-1") is
+  /// what applies from the next frame, or empty.
+  void pastFrameLabelled(qulonglong frame, QString percept_id, QString correction);
   /// A class label was stored.
   void classLabelled(QString percept_id, QString label);
   /// The session's decisions and labels, and whether undo / redo can do anything.

@@ -156,6 +156,9 @@ bool ReplayWorker::processOne() {
     }
     reasoner_pending_ = false;
     if (annotation_) {
+      for (const std::string& correction : annotation_->applyCorrections(*system_)) {
+        emit labelStoreMessage(QString::fromStdString(correction), false);
+      }
       annotation_->beforeFrame(*system_);
     }
     auto snapshot = runner_->step();
@@ -274,7 +277,8 @@ void ReplayWorker::annotate(std::size_t frame, const QString& percept_id,
     if (snapshot) {
       emit frameAnnotated(generation_, std::move(snapshot));
     } else {
-      emit pastFrameLabelled(frame, percept_id);
+      emit pastFrameLabelled(frame, percept_id,
+                             QString::fromStdString(annotation_->pendingCorrection()));
     }
   } catch (const std::exception& e) {
     emit annotationFailed(QString::fromUtf8(e.what()));

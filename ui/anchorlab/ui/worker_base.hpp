@@ -73,7 +73,8 @@ class WorkerBase : public QObject {
   void candidatesReady(QString percept_id, anchorlab::ui::CandidateList candidates);
   void frameAnnotated(quint64 generation, std::shared_ptr<const anchorlab::pipeline::Snapshot> s);
   /// A decision about a frame before the newest was stored; the anchors were not re-decided.
-  void pastFrameLabelled(qulonglong frame, QString percept_id);
+  /// `correction` ("cup-3 is cup-1") is what the next frame changes, or empty.
+  void pastFrameLabelled(qulonglong frame, QString percept_id, QString correction);
   /// A class label was stored.
   void classLabelled(QString percept_id, QString label);
   void annotationCountsChanged(anchorlab::ui::AnnotationCounts counts, bool can_undo,
