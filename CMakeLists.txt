@@ -15,6 +15,17 @@ endif()
 
 option(ANCHORLAB_BUILD_TESTS "Build the unit, widget and integration tests" ON)
 option(ANCHORLAB_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
+option(ANCHORLAB_FUZZ
+       "Link tests/fuzz with libFuzzer and build everything with ASan and UBSan (clang only)" OFF)
+if(ANCHORLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ANCHORLAB_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang (README \"Fuzzing\")")
+  endif()
+  # Coverage for libFuzzer in every library the targets reach, and the sanitizers everywhere.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Ccache)

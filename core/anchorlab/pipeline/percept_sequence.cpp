@@ -198,7 +198,8 @@ PerceptSequence readPerceptSequence(std::istream& in, const std::string& source)
     json value;
     try {
       value = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+      // A syntax error, or a number too large for a double (out_of_range, found by fuzzing).
       const std::string message = e.what();
       throw InputError(where + "invalid JSON: " + message.substr(message.find(']') + 2));
     }

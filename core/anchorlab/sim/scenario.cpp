@@ -216,6 +216,10 @@ Scenario readScenario(std::istream& in, const std::string& source) {
                                         : problem.substr(dash + 3);
     const std::size_t offset = e.byte == 0 ? 0 : e.byte - 1;
     throw InputError(source + ": invalid JSON at " + lineAndColumn(text, offset) + ": " + problem);
+  } catch (const json::exception& e) {
+    // A number too large for a double is out_of_range, not a parse error (found by fuzzing).
+    const std::string message = e.what();
+    throw InputError(source + ": invalid JSON: " + message.substr(message.find(']') + 2));
   }
   Scenario scenario;
   try {

@@ -84,6 +84,9 @@ TEST(PerceptSequence, MalformedLinesNameLineAndField) {
       errorOf(
           R"({"time":0,"percepts":[{"id":"a","position":[0,0,0],"size":[1,1,1],"class":"x","color_hsv":[0,1,1],"class_confidence":7}]})"),
       "seq.jsonl:1: percepts[0].class_confidence: must be in [0, 1]");
+  EXPECT_NE(errorOf("{\"time\":1E888887,\"percepts\":[]}\n")
+                .find("seq.jsonl:1: invalid JSON: number overflow"),
+            std::string::npos);  // found by the fuzz target
   EXPECT_NE(errorOf("{\"time\":0,\"percepts\":[\n").find("seq.jsonl:1: invalid JSON:"),
             std::string::npos);
   EXPECT_EQ(errorOf("# nothing\n"), "seq.jsonl: no frames");

@@ -147,6 +147,10 @@ TEST(ScenarioReader, InvalidJsonNamesLineAndColumn) {
   const std::string message = errorOfText("{\n  \"name\": \"x\",\n  \"fps\": ,\n}");
   EXPECT_EQ(message.rfind("s.json: invalid JSON at line 3, column 10: ", 0), 0u) << message;
   EXPECT_EQ(errorOfText("").rfind("s.json: invalid JSON at line 1, column 1: ", 0), 0u);
+  // A number no double holds (found by the fuzz target) is a clear error too.
+  EXPECT_EQ(errorOfText("{\"seed\": 88E880}").rfind("s.json: invalid JSON: number overflow", 0),
+            0u)
+      << errorOfText("{\"seed\": 88E880}");
 }
 
 TEST(ScenarioReader, StructuralErrorsNamePathAndProblem) {

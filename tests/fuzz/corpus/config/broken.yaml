@@ -1,0 +1,1 @@
+anchoring: [1, 2

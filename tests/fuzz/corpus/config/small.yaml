@@ -1,0 +1,2 @@
+training:
+  svm_nu: 0.2

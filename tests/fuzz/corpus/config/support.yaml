@@ -1,0 +1,5 @@
+perception:
+  segmentation:
+    support:
+      mode: always
+      max_distance_m: 3
