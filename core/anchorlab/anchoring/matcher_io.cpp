@@ -191,6 +191,8 @@ LoadedMatcher loadFromStorage(const std::string& name, const std::string* text,
     loaded.matcher = wrap(kind, model, set, name);
   } catch (const std::invalid_argument& e) {
     throw InputError(name + ": " + e.what());
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": corrupt model (" + e.err + ")");
   }
   return loaded;
 }

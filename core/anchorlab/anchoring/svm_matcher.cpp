@@ -42,6 +42,45 @@ double matchOrientation(const cv::ml::SVM& svm) {
   throw std::invalid_argument("SVM decision values are all 0; cannot tell match from no match");
 }
 
+// OpenCV reads a model file without checking that its parts fit together, and predicts out of
+// bounds on one that does not (found by fuzzing a matcher model): the decision function's
+// coefficients and support-vector indices must agree, the indices point at support vectors,
+// and every number is finite.
+void checkConsistent(const cv::ml::SVM& svm) {
+  const cv::Mat vectors = svm.getSupportVectors();
+  if (vectors.empty() || vectors.type() != CV_32F || vectors.cols != svm.getVarCount()) {
+    throw std::invalid_argument("SVM's support vectors do not match its feature count");
+  }
+  cv::Mat alpha;
+  cv::Mat indices;
+  double rho = 0.0;
+  try {
+    rho = svm.getDecisionFunction(0, alpha, indices);
+  } catch (const cv::Exception& e) {
+    throw std::invalid_argument("SVM has no decision function (" + e.err + ")");
+  }
+  if (alpha.empty() || alpha.total() != indices.total()) {
+    throw std::invalid_argument("SVM's decision function has " + std::to_string(alpha.total()) +
+                                " coefficients for " + std::to_string(indices.total()) +
+                                " support vectors");
+  }
+  alpha.convertTo(alpha, CV_64F);
+  indices.convertTo(indices, CV_32S);
+  for (std::size_t k = 0; k < indices.total(); ++k) {
+    const int index = indices.at<int>(static_cast<int>(k));
+    if (index < 0 || index >= vectors.rows) {
+      throw std::invalid_argument("SVM's decision function names support vector " +
+                                  std::to_string(index) + " of " + std::to_string(vectors.rows));
+    }
+    if (!std::isfinite(alpha.at<double>(static_cast<int>(k)))) {
+      throw std::invalid_argument("SVM has a coefficient that is not finite");
+    }
+  }
+  if (!std::isfinite(rho) || !cv::checkRange(vectors)) {
+    throw std::invalid_argument("SVM has a support vector or offset that is not finite");
+  }
+}
+
 }  // namespace
 
 SvmMatcher::SvmMatcher(cv::Ptr<cv::ml::SVM> svm, FeatureSet set, std::string source)
@@ -49,6 +88,7 @@ SvmMatcher::SvmMatcher(cv::Ptr<cv::ml::SVM> svm, FeatureSet set, std::string sou
   if (svm_->getType() != cv::ml::SVM::C_SVC && svm_->getType() != cv::ml::SVM::NU_SVC) {
     throw std::invalid_argument("SVM matcher needs a classifier (C_SVC or NU_SVC)");
   }
+  checkConsistent(*svm_);
   cv::Mat alpha;
   cv::Mat indices;
   // A two-class SVM has one decision function; a third class would add two more.

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -87,6 +88,56 @@ ClassifierMetadata parseSidecar(const std::string& text, const std::string& name
   return metadata;
 }
 
+// OpenCV reads a forest's variable tables without checking them against each other, and
+// indexes past them when they disagree (found by fuzzing a classifier model). Checked before
+// reading: the layout train-classifier writes, every feature an ordered variable in use and the
+// class the one categorical one. Returns the problem, or empty.
+std::string variableLayoutProblem(const cv::FileNode& top) {
+  const auto integer = [&top](const char* key) {
+    const cv::FileNode node = top[key];
+    return node.isInt() ? static_cast<int>(node) : -1;
+  };
+  const auto ints = [&top](const char* key, std::vector<int>& values) {
+    const cv::FileNode node = top[key];
+    values.clear();
+    if (!node.isSeq()) {
+      return false;
+    }
+    for (const cv::FileNode& item : node) {
+      if (!item.isInt()) {
+        return false;
+      }
+      values.push_back(static_cast<int>(item));
+    }
+    return true;
+  };
+  if (integer("var_all") != kFeatureCount + 1 || integer("var_count") != kFeatureCount ||
+      integer("ord_var_count") != kFeatureCount || integer("cat_var_count") != 1) {
+    return "variable counts other than " + std::to_string(kFeatureCount) +
+           " ordered features and one class";
+  }
+  std::vector<int> values;
+  if (!top["var_idx"].empty()) {
+    if (!ints("var_idx", values) || static_cast<int>(values.size()) != kFeatureCount) {
+      return "a var_idx that does not list every feature";
+    }
+    for (int i = 0; i < kFeatureCount; ++i) {
+      if (values[static_cast<std::size_t>(i)] != i) {
+        return "a var_idx that does not list every feature";
+      }
+    }
+  }
+  if (!ints("var_type", values) || static_cast<int>(values.size()) != kFeatureCount + 1 ||
+      std::count(values.begin(), values.end() - 1, 0) != kFeatureCount || values.back() != 1) {
+    return "a var_type other than ordered features and a categorical class";
+  }
+  const cv::FileNode missing = top["missing_subst"];
+  if (!missing.empty() && (!missing.isSeq() || static_cast<int>(missing.size()) != kFeatureCount + 1)) {
+    return "a missing_subst of the wrong length";
+  }
+  return {};
+}
+
 LoadedClassifier loadFromStorage(const std::string& name, const std::string* text,
                                  ClassifierMetadata metadata) {
   cv::FileStorage storage;
@@ -103,6 +154,9 @@ LoadedClassifier loadFromStorage(const std::string& name, const std::string* tex
   if (top.name() != kForestNode) {
     throw InputError(name + ": top node '" + top.name() +
                      "' is not a feature classifier (expected " + kForestNode + ")");
+  }
+  if (const std::string problem = variableLayoutProblem(top); !problem.empty()) {
+    throw InputError(name + ": corrupt random forest (" + problem + ")");
   }
   cv::Ptr<cv::ml::RTrees> forest = cv::ml::RTrees::create();
   try {

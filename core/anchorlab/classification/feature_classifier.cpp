@@ -6,6 +6,52 @@
 
 namespace anchorlab::classification {
 
+namespace {
+
+// OpenCV reads a forest without checking that its trees hold together, and walks off its arrays
+// on one that does not (found by fuzzing a classifier model). Every root, child and split index
+// must point inside its array, children come after their parent (so no walk loops), and splits
+// test a feature the forest has. (An ordered split's subset offset is 0 with no subsets.)
+void checkForest(const cv::ml::RTrees& forest) {
+  const std::vector<cv::ml::DTrees::Node>& nodes = forest.getNodes();
+  const std::vector<cv::ml::DTrees::Split>& splits = forest.getSplits();
+  const std::vector<int>& subsets = forest.getSubsets();
+  const auto node_count = static_cast<int>(nodes.size());
+  const auto split_count = static_cast<int>(splits.size());
+  const int variables = forest.getVarCount();
+  if (forest.getRoots().empty()) {
+    throw std::invalid_argument("random forest has no trees");
+  }
+  for (const int root : forest.getRoots()) {
+    if (root < 0 || root >= node_count) {
+      throw std::invalid_argument("random forest has a tree root outside its nodes");
+    }
+  }
+  for (int n = 0; n < node_count; ++n) {
+    const cv::ml::DTrees::Node& node = nodes[static_cast<std::size_t>(n)];
+    for (const int child : {node.left, node.right}) {
+      if (child != -1 && (child <= n || child >= node_count)) {
+        throw std::invalid_argument("random forest has a node whose child is not after it");
+      }
+    }
+    if ((node.left < 0) != (node.right < 0) || (node.left >= 0 && node.split < 0) ||
+        node.split >= split_count || node.split < -1) {
+      throw std::invalid_argument("random forest has a node with a broken split");
+    }
+  }
+  for (int s = 0; s < split_count; ++s) {
+    const cv::ml::DTrees::Split& split = splits[static_cast<std::size_t>(s)];
+    if (split.varIdx < 0 || split.varIdx >= variables ||
+        (split.next != -1 && (split.next <= s || split.next >= split_count)) ||
+        split.subsetOfs < -1 ||
+        (!subsets.empty() && split.subsetOfs >= static_cast<int>(subsets.size()))) {
+      throw std::invalid_argument("random forest has a split of a feature it does not have");
+    }
+  }
+}
+
+}  // namespace
+
 FeatureClassifier::FeatureClassifier(cv::Ptr<cv::ml::RTrees> forest,
                                      std::vector<std::string> labels, std::string source)
     : forest_(std::move(forest)),
@@ -24,6 +70,7 @@ FeatureClassifier::FeatureClassifier(cv::Ptr<cv::ml::RTrees> forest,
   if (labels_.empty()) {
     throw std::invalid_argument("feature classifier needs at least one label");
   }
+  checkForest(*forest_);
   // The vote table's first row holds the class responses the forest knows.
   cv::Mat votes;
   forest_->getVotes(cv::Mat::zeros(1, kFeatureCount, CV_32F), votes, 0);

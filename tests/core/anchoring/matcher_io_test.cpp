@@ -158,6 +158,25 @@ TEST_F(MatcherIo, CorruptMissingAndMismatchedFilesAreClearErrors) {
   expectThrowsMentioning([&] { loadMatcher(good); }, ".meta.json");
 }
 
+TEST_F(MatcherIo, AnSvmWhoseDecisionFunctionNamesAMissingSupportVectorIsRefused) {
+  // Found by fuzzing: OpenCV loads such a model and then reads past its support vectors.
+  std::ifstream in(std::string(ANCHORLAB_SOURCE_DIR) + "/models/matcher/default.yml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("index: [ ");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(text.substr(at + 9, 4), "165,");
+  text.replace(at + 9, 3, "99999");  // the first index, past the 264 support vectors
+  const std::string message = [&] {
+    try {
+      loadMatcherFromText(text, "", "broken.yml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  }();
+  EXPECT_EQ(message, "broken.yml: SVM's decision function names support vector 99999 of 264");
+}
+
 TEST_F(MatcherIo, SaveToAnUnwritablePlaceFailsCleanly) {
   const auto trained = learning::trainMatcher(MatcherKind::kKnn, FeatureSet::kWithTime,
                                               test::syntheticPairs(100, 4), {});

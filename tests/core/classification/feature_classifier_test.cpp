@@ -270,6 +270,18 @@ TEST_F(FeatureClassifierTest, MissingCorruptAndForeignFilesAreExplained) {
   write("cut.yml", text.substr(0, text.size() / 3));
   write("cut.yml.meta.json", sidecar);
   test::expectInputError([&] { loadFeatureClassifier(path("cut.yml")); }, {path("cut.yml")});
+  // A variable table that disagrees with the others (found by fuzzing: OpenCV then reads past
+  // its arrays).
+  {
+    std::string short_index = text;
+    const std::size_t at = short_index.find(" 15, 16,");
+    ASSERT_NE(at, std::string::npos);
+    short_index.erase(at, 8);
+    write("short-index.yml", short_index);
+    write("short-index.yml.meta.json", sidecar);
+    test::expectInputError([&] { loadFeatureClassifier(path("short-index.yml")); },
+                           {path("short-index.yml"), "corrupt random forest", "var_idx"});
+  }
   // Not YAML at all.
   write("junk.yml", "\x01\x02 this is no model {{{");
   write("junk.yml.meta.json", sidecar);
