@@ -152,9 +152,9 @@ std::optional<MatcherMetadata> readSidecar(const std::string& model_path) {
   return parseSidecar(text.str(), path);
 }
 
-LoadedMatcher loadFromStorage(const std::string& name, const std::string* text,
-                              std::optional<MatcherMetadata> metadata,
-                              const std::string& sidecar_name) {
+LoadedMatcher loadFromStorageUnguarded(const std::string& name, const std::string* text,
+                                       std::optional<MatcherMetadata> metadata,
+                                       const std::string& sidecar_name) {
   cv::FileStorage storage = openStorage(name, text);
   const cv::FileNode top = storage.getFirstTopLevelNode();
   const MatcherKind kind = kindOfModel(top, name);
@@ -191,10 +191,20 @@ LoadedMatcher loadFromStorage(const std::string& name, const std::string* text,
     loaded.matcher = wrap(kind, model, set, name);
   } catch (const std::invalid_argument& e) {
     throw InputError(name + ": " + e.what());
+  }
+  return loaded;
+}
+
+// OpenCV's FileStorage asserts (cv::Exception) on some damage anywhere it is read, its names
+// included (found by fuzzing): each becomes the one-line error naming the file.
+LoadedMatcher loadFromStorage(const std::string& name, const std::string* text,
+                              std::optional<MatcherMetadata> metadata,
+                              const std::string& sidecar_name) {
+  try {
+    return loadFromStorageUnguarded(name, text, std::move(metadata), sidecar_name);
   } catch (const cv::Exception& e) {
     throw InputError(name + ": corrupt model (" + e.err + ")");
   }
-  return loaded;
 }
 
 }  // namespace

@@ -138,8 +138,8 @@ std::string variableLayoutProblem(const cv::FileNode& top) {
   return {};
 }
 
-LoadedClassifier loadFromStorage(const std::string& name, const std::string* text,
-                                 ClassifierMetadata metadata) {
+LoadedClassifier loadFromStorageUnguarded(const std::string& name, const std::string* text,
+                                          ClassifierMetadata metadata) {
   cv::FileStorage storage;
   try {
     const bool opened = text ? storage.open(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY)
@@ -178,6 +178,17 @@ LoadedClassifier loadFromStorage(const std::string& name, const std::string* tex
   }
   loaded.metadata = std::move(metadata);
   return loaded;
+}
+
+// OpenCV's FileStorage asserts (cv::Exception) on some damage anywhere it is read (found by
+// fuzzing): each becomes the one-line error naming the file.
+LoadedClassifier loadFromStorage(const std::string& name, const std::string* text,
+                                 ClassifierMetadata metadata) {
+  try {
+    return loadFromStorageUnguarded(name, text, std::move(metadata));
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": corrupt random forest (" + e.err + ")");
+  }
 }
 
 }  // namespace

@@ -124,7 +124,13 @@ Config Config::withOverrideText(const std::string& yaml_text, const std::string&
   Config config = defaults();
   const YAML::Node over = parseYaml(yaml_text, source);
   if (over.IsDefined() && !over.IsNull()) {
-    overlay(config.root_, over, "", source);
+    try {
+      overlay(config.root_, over, "", source);
+    } catch (const YAML::Exception& e) {
+      // A value yaml-cpp cannot convert where a key's kind is compared (found by fuzzing).
+      throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " +
+                       e.msg);
+    }
   }
   config.source_ = source;
   return config;

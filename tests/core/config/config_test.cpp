@@ -98,6 +98,12 @@ TEST(Config, UnknownKeyIsNamed) {
             "user.yaml: unknown key 'matching.rule.weights.colour'");
 }
 
+TEST(Config, AKeyThatIsNotANameIsAClearError) {
+  // A complex YAML key (found by fuzzing) escaped as yaml-cpp's exception.
+  const std::string message = errorOf("anchoring:\n  ? [a, b]\n  : 1\n");
+  EXPECT_EQ(message.rfind("user.yaml:2: invalid YAML: ", 0), 0u) << message;
+}
+
 TEST(Config, WrongTypeIsNamed) {
   EXPECT_EQ(errorOf("anchoring:\n  history_length: many\n"),
             "user.yaml: anchoring.history_length: expected a number, got 'many'");
