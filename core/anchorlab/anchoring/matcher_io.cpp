@@ -71,6 +71,15 @@ cv::Ptr<cv::ml::StatModel> readModel(MatcherKind kind, const cv::FileNode& node)
     case MatcherKind::kRule:
       return model;
   }
+  if (kind == MatcherKind::kSvm) {
+    // OpenCV divides by the class count when it predicts, and reads a missing one as 0 (found
+    // by fuzzing: SIGFPE). A matcher's SVM has the two classes match and no match.
+    const cv::FileNode classes = node["class_count"];
+    if (!classes.isInt() || static_cast<int>(classes) != 2) {
+      throw cv::Exception(cv::Error::StsParseError, "class_count is not 2", "readModel",
+                          __FILE__, __LINE__);
+    }
+  }
   model->read(node);
   return model;
 }

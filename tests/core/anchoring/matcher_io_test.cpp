@@ -175,6 +175,18 @@ TEST_F(MatcherIo, AnSvmWhoseDecisionFunctionNamesAMissingSupportVectorIsRefused)
     return std::string("loaded");
   }();
   EXPECT_EQ(message, "broken.yml: SVM's decision function names support vector 99999 of 264");
+  // No class count (found by fuzzing: OpenCV then divides by zero when it predicts).
+  std::ifstream again(std::string(ANCHORLAB_SOURCE_DIR) + "/models/matcher/default.yml");
+  std::string countless((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+  countless.erase(countless.find("   class_count: 2\n"), 18);
+  try {
+    loadMatcherFromText(countless, "", "countless.yml");
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("countless.yml: corrupt svm model (class_count is not 2"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(MatcherIo, SaveToAnUnwritablePlaceFailsCleanly) {
