@@ -23,7 +23,8 @@ if(ANCHORLAB_FUZZ)
                         "-DCMAKE_C_COMPILER=clang (README \"Fuzzing\")")
   endif()
   # Coverage for libFuzzer in every library the targets reach, and the sanitizers everywhere.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include <anchorlab/anchoring/normal_bayes_matcher.hpp>
 #include <anchorlab/anchoring/svm_matcher.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/json_text.hpp>
 #include <anchorlab/common/model_file.hpp>
 
 namespace anchorlab::anchoring {
@@ -37,6 +39,9 @@ cv::FileStorage openStorage(const std::string& name, const std::string* text) {
     }
   } catch (const cv::Exception& e) {
     throw InputError(name + ": not an OpenCV FileStorage model (" + e.err + ")");
+  } catch (const std::length_error& e) {
+    // OpenCV's parser asked for an impossible string (found by fuzzing).
+    throw InputError(name + ": not an OpenCV FileStorage model (" + e.what() + ")");
   }
   return storage;
 }
@@ -125,6 +130,10 @@ json metadataToJson(const MatcherMetadata& m) {
 
 MatcherMetadata metadataFromJson(const json& j) {
   MatcherMetadata m;
+  requireCounts(j.value("training_samples", json(0)), "training_samples");
+  if (j.contains("metrics") && j.at("metrics").is_object()) {
+    requireCounts(j.at("metrics").value("samples", json(0)), "metrics.samples");
+  }
   m.kind = matcherKindFromName(j.at("kind").get<std::string>());
   m.feature_set = featureSetFromName(j.at("feature_set").get<std::string>());
   m.training_data_hash = j.value("training_data_hash", "");

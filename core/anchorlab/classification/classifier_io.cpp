@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include <anchorlab/classification/classifier_io.hpp>
 #include <anchorlab/classification/segment_features.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/json_text.hpp>
 #include <anchorlab/common/model_file.hpp>
 
 namespace anchorlab::classification {
@@ -41,6 +43,15 @@ json metadataToJson(const ClassifierMetadata& m) {
 
 ClassifierMetadata metadataFromJson(const json& j) {
   ClassifierMetadata m;
+  for (const char* key : {"feature_layout_version", "feature_count", "training_samples",
+                          "training_counts", "split_seed"}) {
+    requireCounts(j.value(key, json(0)), key);
+  }
+  if (j.contains("metrics") && j.at("metrics").is_object()) {
+    for (const char* key : {"samples", "confusion"}) {
+      requireCounts(j.at("metrics").value(key, json(0)), std::string("metrics.") + key);
+    }
+  }
   m.kind = j.at("kind").get<std::string>();
   m.labels = j.at("labels").get<std::vector<std::string>>();
   m.feature_layout_version = j.at("feature_layout_version").get<int>();
@@ -131,6 +142,13 @@ std::string variableLayoutProblem(const cv::FileNode& top) {
       std::count(values.begin(), values.end() - 1, 0) != kFeatureCount || values.back() != 1) {
     return "a var_type other than ordered features and a categorical class";
   }
+  if (!ints("class_labels", values) || values.empty()) {
+    return "no class_labels";
+  }
+  if (!top["cat_ofs"].empty() &&
+      (!ints("cat_ofs", values) || static_cast<int>(values.size()) != 2 * kFeatureCount)) {
+    return "a cat_ofs of the wrong length";  // a pair per feature
+  }
   const cv::FileNode missing = top["missing_subst"];
   if (!missing.empty() && (!missing.isSeq() || static_cast<int>(missing.size()) != kFeatureCount + 1)) {
     return "a missing_subst of the wrong length";
@@ -149,6 +167,9 @@ LoadedClassifier loadFromStorageUnguarded(const std::string& name, const std::st
     }
   } catch (const cv::Exception& e) {
     throw InputError(name + ": not an OpenCV FileStorage model (" + e.err + ")");
+  } catch (const std::length_error& e) {
+    // OpenCV's parser asked for an impossible string (found by fuzzing a matcher model).
+    throw InputError(name + ": not an OpenCV FileStorage model (" + e.what() + ")");
   }
   const cv::FileNode top = storage.getFirstTopLevelNode();
   if (top.name() != kForestNode) {

@@ -60,4 +60,14 @@ std::string compactJsonText(const nlohmann::ordered_json& value, std::size_t wid
   return text;
 }
 
+void requireCounts(const nlohmann::json& value, const std::string& what) {
+  if (value.is_array() || value.is_object()) {
+    for (const nlohmann::json& item : value) {
+      requireCounts(item, what);
+    }
+  } else if (value.is_number() && !value.is_number_unsigned()) {
+    throw std::invalid_argument(what + ": expected a whole number ≥ 0, got " + value.dump());
+  }
+}
+
 }  // namespace anchorlab

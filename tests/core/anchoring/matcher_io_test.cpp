@@ -175,6 +175,21 @@ TEST_F(MatcherIo, AnSvmWhoseDecisionFunctionNamesAMissingSupportVectorIsRefused)
     return std::string("loaded");
   }();
   EXPECT_EQ(message, "broken.yml: SVM's decision function names support vector 99999 of 264");
+  // A count that is no whole number (found by fuzzing: nlohmann's conversion of 1e300 to a
+  // size_t is undefined behaviour).
+  std::ifstream model_in(std::string(ANCHORLAB_SOURCE_DIR) + "/models/matcher/default.yml");
+  const std::string model((std::istreambuf_iterator<char>(model_in)),
+                          std::istreambuf_iterator<char>());
+  try {
+    loadMatcherFromText(model,
+                        R"({"kind": "svm", "feature_set": "with_time", "training_samples": 1e300})",
+                        "floaty.yml");
+    ADD_FAILURE() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("training_samples: expected a whole number ≥ 0, got"),
+              std::string::npos)
+        << e.what();
+  }
   // No class count (found by fuzzing: OpenCV then divides by zero when it predicts).
   std::ifstream again(std::string(ANCHORLAB_SOURCE_DIR) + "/models/matcher/default.yml");
   std::string countless((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
