@@ -11,6 +11,7 @@
 #include <anchorlab/anchoring/normal_bayes_matcher.hpp>
 #include <anchorlab/anchoring/svm_matcher.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/file_storage_check.hpp>
 #include <anchorlab/common/json_text.hpp>
 #include <anchorlab/common/model_file.hpp>
 
@@ -175,6 +176,9 @@ LoadedMatcher loadFromStorageUnguarded(const std::string& name, const std::strin
                                        const std::string& sidecar_name) {
   cv::FileStorage storage = openStorage(name, text);
   const cv::FileNode top = storage.getFirstTopLevelNode();
+  if (const std::string problem = fileStorageMatrixProblem(top); !problem.empty()) {
+    throw InputError(name + ": corrupt model (" + problem + ")");
+  }
   const MatcherKind kind = kindOfModel(top, name);
   cv::Ptr<cv::ml::StatModel> model;
   try {

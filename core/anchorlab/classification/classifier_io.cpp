@@ -9,6 +9,7 @@
 #include <anchorlab/classification/classifier_io.hpp>
 #include <anchorlab/classification/segment_features.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/file_storage_check.hpp>
 #include <anchorlab/common/json_text.hpp>
 #include <anchorlab/common/model_file.hpp>
 
@@ -175,6 +176,9 @@ LoadedClassifier loadFromStorageUnguarded(const std::string& name, const std::st
   if (top.name() != kForestNode) {
     throw InputError(name + ": top node '" + top.name() +
                      "' is not a feature classifier (expected " + kForestNode + ")");
+  }
+  if (const std::string problem = fileStorageMatrixProblem(top); !problem.empty()) {
+    throw InputError(name + ": corrupt random forest (" + problem + ")");
   }
   if (const std::string problem = variableLayoutProblem(top); !problem.empty()) {
     throw InputError(name + ": corrupt random forest (" + problem + ")");

@@ -1,6 +1,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -189,6 +191,21 @@ TEST_F(MatcherIo, AnSvmWhoseDecisionFunctionNamesAMissingSupportVectorIsRefused)
     EXPECT_NE(std::string(e.what()).find("training_samples: expected a whole number ≥ 0, got"),
               std::string::npos)
         << e.what();
+  }
+  // A matrix that claims more than it holds, or a size that is no number (found by fuzzing:
+  // OpenCV allocates what it claims, 17 GB here).
+  for (const auto& [from, to, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"      rows: 2\n", "      rows: 2000000000\n", "claims 2000000000×1 elements"},
+           {"      cols: 1\n", "      cols:%1\n", "size that is not a whole number"}}) {
+    std::string damaged = model;
+    damaged.replace(damaged.find(from), from.size(), to);
+    try {
+      loadMatcherFromText(damaged, "", "damaged.yml");
+      ADD_FAILURE() << "loaded " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
   }
   // No class count (found by fuzzing: OpenCV then divides by zero when it predicts).
   std::ifstream again(std::string(ANCHORLAB_SOURCE_DIR) + "/models/matcher/default.yml");
