@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -36,13 +35,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
 }
 
 int wholeNumber(const QCommandLineParser& parser, const char* option, int minimum) {
@@ -247,7 +239,6 @@ int trainClassifierCommand(const QStringList& arguments) {
     const std::vector<std::string>& labels = trained.labels;
     const classification::StratifiedSplit& split = trained.split;
     std::map<std::string, std::size_t>& counts = trained.counts;
-    const std::map<std::string, std::size_t>& train_counts = trained.train_counts;
     std::printf("\n%zu segments, %zu labels (", segments.size(), labels.size());
     for (std::size_t i = 0; i < labels.size(); ++i) {
       std::printf("%s%s %zu", i ? ", " : "", labels[i].c_str(), counts[labels[i]]);
@@ -291,15 +282,8 @@ int trainClassifierCommand(const QStringList& arguments) {
       writeFileAtomically(parser.value("json").toStdString(), document.dump(2) + "\n");
     }
     if (parser.isSet("out")) {
-      classification::ClassifierMetadata metadata;
-      metadata.training_source = sources;
-      metadata.training_samples = split.train.size();
-      metadata.training_counts = train_counts;
-      metadata.split_seed = seed;
-      metadata.metrics = with_unknown;
-      metadata.novelty = novelty;
-      metadata.created = utcNow();
-      metadata.anchorlab_version = versionString();
+      const classification::ClassifierMetadata metadata =
+          classification::metadataOf(trained, sources, seed);
       const std::string out = parser.value("out").toStdString();
       classification::saveFeatureClassifier(*classifier, metadata, out);
       std::printf("saved %s\n", out.c_str());

@@ -69,6 +69,7 @@ add_library(anchorlab_core STATIC
   anchorlab/common/atomic_file.cpp
   anchorlab/common/json_text.cpp
   anchorlab/common/model_file.cpp
+  anchorlab/common/utc_time.cpp
   anchorlab/common/file_storage_check.cpp
   anchorlab/config/config.cpp
   anchorlab/config/stage_params.cpp

@@ -8,6 +8,8 @@
 
 #include <anchorlab/classification/classifier_trainer.hpp>
 #include <anchorlab/classification/segment_features.hpp>
+#include <anchorlab/common/utc_time.hpp>
+#include <anchorlab/common/version.hpp>
 
 namespace anchorlab::classification {
 
@@ -291,6 +293,20 @@ HeldOutTraining trainWithHeldOut(const std::vector<LabelledSegment>& segments,
   result.with_unknown =
       evaluateClassifier(*result.classifier, segments, result.split.test, result.labels);
   return result;
+}
+
+ClassifierMetadata metadataOf(const HeldOutTraining& trained, const std::string& sources,
+                              std::uint64_t seed) {
+  ClassifierMetadata metadata;
+  metadata.training_source = sources;
+  metadata.training_samples = trained.split.train.size();
+  metadata.training_counts = trained.train_counts;
+  metadata.split_seed = seed;
+  metadata.metrics = trained.with_unknown;
+  metadata.novelty = trained.classifier->novelty();
+  metadata.created = utcTimestamp();
+  metadata.anchorlab_version = versionString();
+  return metadata;
 }
 
 }  // namespace anchorlab::classification

@@ -109,6 +109,11 @@ NoveltyModel fitNoveltyModelCrossValidated(const FeatureClassifier& classifier,
 /// segments than this are left.
 inline constexpr std::size_t kCrossValidatedCalibrationBelow = 200;
 
+/// The sidecar of `trained`'s classifier: trained on `sources` with split seed `seed`, its
+/// held-out figures with the unknown class, its novelty model, created now by this version.
+ClassifierMetadata metadataOf(const HeldOutTraining& trained, const std::string& sources,
+                              std::uint64_t seed);
+
 /// The most likely label of a distribution (the first of equals in label order), or "" when
 /// it is empty.
 std::string topLabel(const ClassDistribution& distribution);

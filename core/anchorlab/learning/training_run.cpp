@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <anchorlab/common/version.hpp>
+#include <anchorlab/common/utc_time.hpp>
 #include <anchorlab/learning/training_run.hpp>
 
 namespace anchorlab::learning {
@@ -164,14 +165,6 @@ std::vector<TrainingResult> runKFold(const std::vector<LabelledPair>& pairs,
   return results;
 }
 
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 }  // namespace
 
@@ -222,7 +215,7 @@ anchoring::MatcherMetadata metadataOf(const TrainingResult& result, const std::s
   metadata.training_samples = result.training_samples;
   metadata.training_source = sources + " (" + result.training_note + ")";
   metadata.metrics = result.metrics;
-  metadata.created = utcNow();
+  metadata.created = utcTimestamp();
   metadata.anchorlab_version = versionString();
   return metadata;
 }

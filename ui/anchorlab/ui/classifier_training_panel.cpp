@@ -1,4 +1,3 @@
-#include <ctime>
 #include <exception>
 #include <utility>
 
@@ -9,7 +8,6 @@
 #include <QVBoxLayout>
 
 #include <anchorlab/classification/classifier_io.hpp>
-#include <anchorlab/common/version.hpp>
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/pipeline/class_labels.hpp>
 #include <anchorlab/ui/classifier_training_panel.hpp>
@@ -24,12 +22,8 @@ QPushButton* button(const QString& text, const char* name, const QString& tip) {
   return b;
 }
 
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
+// The seed of the 70/30 split, as train-classifier's default.
+constexpr std::uint64_t kSplitSeed = 1;
 
 }  // namespace
 
@@ -107,7 +101,8 @@ bool ClassifierTrainingPanel::train(const QStringList& store_paths) {
         throw std::invalid_argument(
             "the stores hold no class labels: set segments' classes in the annotation panel");
       }
-      trained = classification::trainWithHeldOut(segments, 0.7, 1, classification::ForestParams{});
+      trained = classification::trainWithHeldOut(segments, 0.7, kSplitSeed,
+                                                 classification::ForestParams{});
     } catch (const std::exception& e) {
       error = QString::fromUtf8(e.what());
     }
@@ -164,15 +159,8 @@ bool ClassifierTrainingPanel::save(const QString& path, QString* error) const {
     }
     return false;
   }
-  classification::ClassifierMetadata metadata;
-  metadata.training_source = sources_.toStdString();
-  metadata.training_samples = trained_->split.train.size();
-  metadata.training_counts = trained_->train_counts;
-  metadata.split_seed = 1;
-  metadata.metrics = trained_->with_unknown;
-  metadata.novelty = trained_->classifier->novelty();
-  metadata.created = utcNow();
-  metadata.anchorlab_version = versionString();
+  const classification::ClassifierMetadata metadata =
+      classification::metadataOf(*trained_, sources_.toStdString(), kSplitSeed);
   try {
     classification::saveFeatureClassifier(*trained_->classifier, metadata, path.toStdString());
   } catch (const std::exception& e) {
