@@ -12,6 +12,7 @@
 #include <anchorlab/classification/segment_directory.hpp>
 #include <anchorlab/common/atomic_file.hpp>
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/label_name.hpp>
 
 namespace anchorlab::classification {
 namespace {
@@ -122,11 +123,6 @@ LabelledSegment readSegment(const fs::path& directory, const std::vector<std::st
   return segment;
 }
 
-bool labelFits(const std::string& label) {
-  return !label.empty() && trim(label) == label &&
-         label.find_first_of(",\"\n\r") == std::string::npos;
-}
-
 }  // namespace
 
 std::vector<LabelledSegment> readSegmentDirectory(const std::string& directory) {
@@ -170,7 +166,7 @@ void writeSegmentDirectory(const std::string& directory,
   index.precision(9);
   std::size_t number = 0;
   for (const LabelledSegment& segment : segments) {
-    if (!labelFits(segment.label)) {
+    if (!isPortableLabel(segment.label)) {
       throw InputError(segment.source + ": label '" + segment.label +
                        "' cannot be written to segments.csv (empty, or has a comma or quote)");
     }

@@ -8,6 +8,7 @@
 #include <sqlite3.h>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/common/label_name.hpp>
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/learning/label_store_class_labels.hpp>
 #include <anchorlab/learning/sqlite_support.hpp>
@@ -22,9 +23,7 @@ namespace class_labels {
 
 void validate(const ClassLabel& label) {
   const std::string& text = label.label;
-  const std::size_t first = text.find_first_not_of(" \t");
-  if (text.empty() || first != 0 || text.find_last_not_of(" \t") != text.size() - 1 ||
-      text.find_first_of(",\"\n\r") != std::string::npos) {
+  if (!isPortableLabel(text)) {
     throw std::invalid_argument("label store: class label '" + text +
                                 "' must be a non-empty name without surrounding blanks, "
                                 "commas, quotes or line breaks");
