@@ -10,6 +10,13 @@ anchorlab_embed_text(${PROJECT_SOURCE_DIR}/resources/config/anchorlab.yaml
 anchorlab_embed_text(${PROJECT_SOURCE_DIR}/resources/sequences/tabletop.jsonl
                      ${CMAKE_CURRENT_BINARY_DIR}/embedded_builtin_sequence.cpp
                      anchorlab::pipeline::detail kBuiltinSequenceText)
+# The schemas of what arrives from outside and is checked before use (common/json_schema).
+anchorlab_embed_text(${PROJECT_SOURCE_DIR}/resources/schemas/annotation-request.schema.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_annotation_request_schema.cpp
+                     anchorlab::detail kAnnotationRequestSchemaText)
+anchorlab_embed_text(${PROJECT_SOURCE_DIR}/resources/schemas/run-report.schema.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/embedded_run_report_schema.cpp
+                     anchorlab::detail kRunReportSchemaText)
 # The shipped scenarios, addressable by name (sim/builtin_scenarios.cpp).
 set(ANCHORLAB_BUILTIN_SCENARIOS simple-occlusion moving-occluded unexpected-reveal shell-game apple-skin
     hard-cases)
@@ -68,6 +75,10 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/matcher_choice.cpp
   anchorlab/common/atomic_file.cpp
   anchorlab/common/json_text.cpp
+  anchorlab/common/bounded_json.cpp
+  anchorlab/common/json_schema.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_annotation_request_schema.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_run_report_schema.cpp
   anchorlab/common/model_file.cpp
   anchorlab/common/utc_time.cpp
   anchorlab/common/file_storage_check.cpp
@@ -130,6 +141,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/anchor_json.cpp
   anchorlab/pipeline/snapshot_json.cpp
   anchorlab/pipeline/annotation_protocol.cpp
+  anchorlab/pipeline/request_gate.cpp
   anchorlab/pipeline/annotation_session.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/pipeline/hidden_object_log.cpp

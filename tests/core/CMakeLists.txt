@@ -28,6 +28,7 @@ add_executable(anchorlab_core_tests
   pipeline/matcher_choice_test.cpp
   pipeline/annotation_session_test.cpp
   pipeline/annotation_protocol_test.cpp
+  pipeline/request_gate_test.cpp
   pipeline/class_labels_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
@@ -39,6 +40,7 @@ add_executable(anchorlab_core_tests
   sim/builtin_scenarios_test.cpp
   sim/shell_game_generator_test.cpp
   common/json_text_test.cpp
+  common/bounded_json_test.cpp
   classification/segment_features_test.cpp
   classification/feature_classifier_test.cpp
   classification/segment_directory_test.cpp

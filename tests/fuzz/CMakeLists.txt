@@ -5,13 +5,22 @@
 # "fuzz"), so every seed and every input a campaign kept stays a regression test. A build
 # configured with clang and -DANCHORLAB_FUZZ=ON links them with libFuzzer, everything under
 # AddressSanitizer and UndefinedBehaviorSanitizer (README "Fuzzing").
+# name → the library its reader lives in.
 set(ANCHORLAB_FUZZ_TARGETS
-  scenario percepts config annotation_request live_snapshot matcher_model classifier_model
-  label_csv label_store)
+  scenario:anchorlab_core percepts:anchorlab_core config:anchorlab_core
+  annotation_request:anchorlab_core live_snapshot:anchorlab_core matcher_model:anchorlab_core
+  classifier_model:anchorlab_core label_csv:anchorlab_core label_store:anchorlab_core
+  pcd_frame:anchorlab_cloud sequence_files:anchorlab_cloud ddc_model:anchorlab_reasoning)
+if(ANCHORLAB_ROS_FOUND)
+  list(APPEND ANCHORLAB_FUZZ_TARGETS kinect2_messages:anchorlab_ros rosbag:anchorlab_ros)
+endif()
 
-foreach(name IN LISTS ANCHORLAB_FUZZ_TARGETS)
+foreach(entry IN LISTS ANCHORLAB_FUZZ_TARGETS)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 library)
   add_executable(anchorlab_fuzz_${name} ${name}_fuzz.cpp)
-  target_link_libraries(anchorlab_fuzz_${name} PRIVATE anchorlab_core anchorlab_warnings)
+  target_link_libraries(anchorlab_fuzz_${name} PRIVATE ${library} anchorlab_warnings)
   if(ANCHORLAB_FUZZ)
     target_link_options(anchorlab_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   else()
@@ -24,3 +33,9 @@ endforeach()
 
 add_executable(anchorlab_fuzz_seeds make_seeds.cpp)
 target_link_libraries(anchorlab_fuzz_seeds PRIVATE anchorlab_core anchorlab_warnings)
+
+if(ANCHORLAB_ROS_FOUND)
+  add_executable(anchorlab_fuzz_frame_seeds make_frame_seeds.cpp)
+  target_link_libraries(anchorlab_fuzz_frame_seeds PRIVATE anchorlab_cloud anchorlab_ros
+    anchorlab_warnings)
+endif()

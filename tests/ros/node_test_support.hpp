@@ -145,9 +145,11 @@ class AnnotationClient {
   bool connected() const {
     return requests_.getNumSubscribers() > 0 && replies_sub_.getNumPublishers() > 0;
   }
-  void send(const nlohmann::json& request) {
+  void send(const nlohmann::json& request) { sendText(request.dump()); }
+  /// Any bytes on the request topic, as a hostile or broken node might send them.
+  void sendText(const std::string& text) {
     std_msgs::String message;
-    message.data = request.dump();
+    message.data = text;
     requests_.publish(message);
   }
   bool hasReply(std::uint64_t id) const {

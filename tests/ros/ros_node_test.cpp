@@ -125,6 +125,52 @@ TEST(AnchorlabNode, MarkersNameTheShellGameAnchorsAndTheNodeOutlivesAMasterResta
   client.send(request);
   ASSERT_TRUE(waitFor([&] { return client.hasReply(3); }, 20));
   EXPECT_FALSE(client.reply(3).at("frozen").get<bool>());
+  // Hostile requests from the graph: each is refused in one line and the node goes on.
+  const auto node_log = [&] {
+    std::ifstream in(dir / "node.log", std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  nlohmann::json with_path = request;
+  with_path["path"] = "/etc/passwd";  // no request may name a file
+  nlohmann::json wrong_types = request;
+  wrong_types["id"] = "four";
+  const std::pair<std::string, const char*> hostile[] = {
+      {with_path.dump(), "not a valid annotation request: the document: Object contains a "
+                         "property that could not be validated"},
+      {"{\"op\": \"" + std::string(100000, 'x') + "\"}", "more than the 65536 allowed"},
+      {std::string(20000, '[') + std::string(20000, ']'), "nested deeper than 8 levels"},
+      {"{\"op\": \"\xff\xfe\x1b[2J\"}", "not UTF-8"},
+      {wrong_types.dump(), "not a valid annotation request: id:"}};
+  for (const auto& [text, said] : hostile) {
+    client.sendText(text);
+    EXPECT_TRUE(waitFor([&] { return node_log().find(said) != std::string::npos; }, 20))
+        << "no '" << said << "'; see " << dir / "node.log";
+  }
+  // A flood: 2000 requests as fast as they go (roscpp's queues drop some, the gate most).
+  nlohmann::json flood = request;
+  flood["op"] = "candidates";
+  for (int i = 0; i < 2000; ++i) {
+    flood["id"] = 1000 + i;
+    client.send(flood);
+  }
+  // Then a window's request is answered again, once the flood's rate allowance refills (sent
+  // again until it is, since the flood may also have filled roscpp's queue).
+  request["op"] = "freeze";
+  request["id"] = 4;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        client.send(request);
+        return waitFor([&] { return client.hasReply(4); }, 0.5);
+      },
+      30))
+      << "the node stopped answering after the hostile requests; see " << dir / "node.log";
+  EXPECT_TRUE(client.reply(4).at("ok").get<bool>());
+  request["op"] = "resume";
+  request["id"] = 5;
+  client.send(request);
+  ASSERT_TRUE(waitFor([&] { return client.hasReply(5); }, 20));
+  EXPECT_EQ(node_log().find('\x1b'), std::string::npos) << "a request wrote to the terminal";
+
   // What crossed the topics matches the documented schemas.
   const auto validate = [&](const char* schema, const nlohmann::json& document) {
     const std::filesystem::path file = dir / (std::string(schema) + ".json");

@@ -1,6 +1,7 @@
 #include <stdexcept>
 #include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -123,6 +124,21 @@ std::string variableLayoutProblem(const cv::FileNode& top) {
     }
     return true;
   };
+  if (integer("format") != 3 || integer("is_classifier") != 1) {
+    // Older formats rebuild the category tables from a cat_count OpenCV does not check
+    // (found by fuzzing: a SEGV inside RTrees::read).
+    return "a format other than OpenCV's 3 for a classifier";
+  }
+  for (const cv::FileNode& child : top) {
+    static const std::set<std::string> kKnown = {
+        "format",   "is_classifier", "var_all",   "var_count",     "ord_var_count",
+        "cat_var_count", "training_params", "global_var_idx", "var_idx", "var_type",
+        "cat_ofs",  "class_labels",  "missing_subst", "oob_error", "var_importance",
+        "ntrees",   "trees"};
+    if (kKnown.count(child.name()) == 0) {
+      return "an entry '" + child.name() + "' a random forest does not have";
+    }
+  }
   if (integer("var_all") != kFeatureCount + 1 || integer("var_count") != kFeatureCount ||
       integer("ord_var_count") != kFeatureCount || integer("cat_var_count") != 1) {
     return "variable counts other than " + std::to_string(kFeatureCount) +

@@ -1,3 +1,5 @@
+#include <chrono>
+
 #include <boost/function.hpp>
 #include <sensor_msgs/PointCloud2.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -32,8 +34,9 @@ void NodeLink::advertise() {
   reply_ = nh.advertise<std_msgs::String>(topics_.reply(), 16);
   // An explicit boost::function: roscpp's overloads, given a lambda, pick one that never
   // delivers (see RosTopicSource).
-  const boost::function<void(const std_msgs::String::ConstPtr&)> on_request =
-      [this](const std_msgs::String::ConstPtr& message) { onRequest(message); };
+  // A MessageEvent, to know which node sent each request (the rate is per publisher).
+  const boost::function<void(const ::ros::MessageEvent<const std_msgs::String>&)> on_request =
+      [this](const ::ros::MessageEvent<const std_msgs::String>& event) { onRequest(event); };
   requests_ = nh.subscribe<std_msgs::String>(topics_.request(), 16, on_request);
 }
 
@@ -56,15 +59,32 @@ void NodeLink::publish(const pipeline::Snapshot& snapshot, const std_msgs::Heade
   snapshot_.publish(message);
 }
 
-void NodeLink::onRequest(const std_msgs::String::ConstPtr& message) {
+void NodeLink::onRequest(const ::ros::MessageEvent<const std_msgs::String>& event) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  try {
-    pending_.push_back(
-        pipeline::requestFromJson(nlohmann::json::parse(message->data), topics_.request()));
-  } catch (const nlohmann::json::exception& e) {
-    warnings_.push_back(topics_.request() + ": not JSON: " + e.what());
-  } catch (const InputError& e) {
-    warnings_.emplace_back(e.what());
+  const double now_s = std::chrono::duration<double>(
+                           std::chrono::steady_clock::now().time_since_epoch())
+                           .count();
+  std::string refusal;
+  std::optional<pipeline::AnnotationRequest> request = gate_.admit(
+      event.getMessage()->data, event.getPublisherName(), now_s, topics_.request(), refusal);
+  if (!request) {
+    warn(refusal);
+  } else if (pending_.size() >= kMaxPending) {
+    warn(topics_.request() + ": " + std::to_string(kMaxPending) +
+         " requests already wait for the next frame; dropped one from " +
+         event.getPublisherName());
+  } else {
+    pending_.push_back(std::move(*request));
+  }
+}
+
+void NodeLink::warn(const std::string& line) {
+  // A flood of bad requests must not become a flood of lines: the first few are said, the rest
+  // counted.
+  if (warnings_.size() < kMaxWarnings) {
+    warnings_.push_back(line);
+  } else {
+    ++unsaid_warnings_;
   }
 }
 
@@ -85,6 +105,11 @@ std::vector<std::string> NodeLink::takeWarnings() {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::vector<std::string> taken;
   taken.swap(warnings_);
+  if (unsaid_warnings_ > 0) {
+    taken.push_back(topics_.request() + ": " + std::to_string(unsaid_warnings_) +
+                    " more requests refused");
+    unsaid_warnings_ = 0;
+  }
   return taken;
 }
 

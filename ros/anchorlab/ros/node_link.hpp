@@ -11,6 +11,7 @@
 #include <std_msgs/String.h>
 
 #include <anchorlab/pipeline/annotation_protocol.hpp>
+#include <anchorlab/pipeline/request_gate.hpp>
 #include <anchorlab/pipeline/snapshot.hpp>
 #include <anchorlab/ros/anchorlab_topics.hpp>
 
@@ -37,11 +38,18 @@ class NodeLink {
   /// Requests received since the last call, oldest first.
   std::vector<pipeline::AnnotationRequest> takeRequests();
   void reply(const pipeline::AnnotationReply& reply);
-  /// Requests that did not parse, one line each, since the last call.
+  /// Requests refused since the last call (pipeline::RequestGate: too big, too deep, not UTF-8,
+  /// not valid against the schema, over the publisher's rate, or the queue full), one line
+  /// each, the first 8 and then one line counting the rest.
   std::vector<std::string> takeWarnings();
 
  private:
-  void onRequest(const std_msgs::String::ConstPtr& message);
+  void onRequest(const ::ros::MessageEvent<const std_msgs::String>& event);
+  void warn(const std::string& line);
+
+  /// Requests waiting for the node's loop at most, and warning lines kept between two takes.
+  static constexpr std::size_t kMaxPending = 64;
+  static constexpr std::size_t kMaxWarnings = 8;
 
   AnchorlabTopics topics_;
   std::unique_ptr<::ros::NodeHandle> handle_;
@@ -54,6 +62,8 @@ class NodeLink {
   std::mutex mutex_;
   std::deque<pipeline::AnnotationRequest> pending_;
   std::vector<std::string> warnings_;
+  std::size_t unsaid_warnings_ = 0;
+  pipeline::RequestGate gate_;
 };
 
 }  // namespace anchorlab::ros
