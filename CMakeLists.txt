@@ -28,6 +28,17 @@ if(ANCHORLAB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The whole suite under sanitizers (README "Sanitizers"): "address,undefined" or "thread".
+set(ANCHORLAB_SANITIZE "" CACHE STRING
+    "Build everything with these -fsanitize= checks (address,undefined or thread)")
+if(ANCHORLAB_SANITIZE AND NOT ANCHORLAB_FUZZ)
+  add_compile_options(-fsanitize=${ANCHORLAB_SANITIZE} -fno-omit-frame-pointer -g)
+  if(ANCHORLAB_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${ANCHORLAB_SANITIZE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Ccache)
 include(GNUInstallDirs)

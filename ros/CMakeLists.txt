@@ -10,10 +10,14 @@ pkg_check_modules(ANCHORLAB_ROSCPP QUIET IMPORTED_TARGET roscpp)
 find_library(ANCHORLAB_ROSBAG_LIBRARY rosbag)
 find_library(ANCHORLAB_ROSBAG_STORAGE_LIBRARY rosbag_storage)
 find_library(ANCHORLAB_CONSOLE_BRIDGE_LIBRARY console_bridge)
+# What rosbag_storage decompresses chunks with, for the bag check before it reads (bag_structure).
+find_library(ANCHORLAB_ROSLZ4_LIBRARY roslz4)
+find_library(ANCHORLAB_BZ2_LIBRARY bz2)
 find_path(ANCHORLAB_PLUGINLIB_INCLUDE_DIR pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
 find_path(ANCHORLAB_ROSBAG_INCLUDE_DIR rosbag/bag.h)
 if(NOT ANCHORLAB_ROSCPP_FOUND OR NOT ANCHORLAB_ROSBAG_LIBRARY OR NOT ANCHORLAB_ROSBAG_STORAGE_LIBRARY
-   OR NOT ANCHORLAB_PLUGINLIB_INCLUDE_DIR OR NOT ANCHORLAB_ROSBAG_INCLUDE_DIR)
+   OR NOT ANCHORLAB_PLUGINLIB_INCLUDE_DIR OR NOT ANCHORLAB_ROSBAG_INCLUDE_DIR
+   OR NOT ANCHORLAB_ROSLZ4_LIBRARY OR NOT ANCHORLAB_BZ2_LIBRARY)
   message(STATUS "anchorlab: ROS 1 (roscpp, rosbag) not found; building without ROS")
   return()
 endif()
@@ -24,6 +28,7 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/kinect2_messages.cpp
   anchorlab/ros/stamp_synchronizer.cpp
   anchorlab/ros/rosbag_source.cpp
+  anchorlab/ros/bag_structure.cpp
   anchorlab/ros/bag_export.cpp
   anchorlab/ros/ros_topic_source.cpp
   anchorlab/ros/ros_process.cpp
@@ -39,7 +44,7 @@ target_link_libraries(anchorlab_ros
   PUBLIC anchorlab_core
   PUBLIC PkgConfig::ANCHORLAB_ROSCPP ${ANCHORLAB_ROSBAG_LIBRARY} ${ANCHORLAB_ROSBAG_STORAGE_LIBRARY}
          ${ANCHORLAB_CONSOLE_BRIDGE_LIBRARY}
-  PRIVATE anchorlab_warnings)
+  PRIVATE ${ANCHORLAB_ROSLZ4_LIBRARY} ${ANCHORLAB_BZ2_LIBRARY} anchorlab_warnings)
 # ROS headers are system headers here: their warnings are not ours.
 target_include_directories(anchorlab_ros SYSTEM PUBLIC
   ${ANCHORLAB_PLUGINLIB_INCLUDE_DIR} /usr/include/class_loader /usr/include/ament_index_cpp

@@ -23,6 +23,8 @@ done
 if [ ${#targets[@]} -eq 0 ]; then
   for corpus in "$root"/tests/fuzz/corpus/*/; do targets+=("$(basename "$corpus")"); done
 fi
+# SWI-Prolog keeps its runtime's allocations to the end (tests/sanitizer.supp).
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizer.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 printf '%-20s %12s %8s  %s\n' target runs seconds result
 for target in "${targets[@]}"; do

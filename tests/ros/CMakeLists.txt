@@ -11,6 +11,7 @@ add_executable(anchorlab_ros_tests
 )
 target_link_libraries(anchorlab_ros_tests PRIVATE anchorlab_ros anchorlab_core GTest::gtest_main
                                                   anchorlab_warnings)
+target_compile_definitions(anchorlab_ros_tests PRIVATE ANCHORLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(anchorlab_ros_tests PROPERTIES LABELS "ros")
 
 # A real roscore on a free loopback port and `rosbag play` as the camera: a process of its own,

@@ -9,6 +9,7 @@
 
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/bag_export.hpp>
+#include <anchorlab/ros/bag_structure.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 
@@ -92,6 +93,69 @@ TEST_F(RosbagTest, AFileThatIsNotABagIsOneLine) {
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
   EXPECT_THROW(RosbagSource(path("absent.bag"), Kinect2Topics{}), InputError);
+}
+
+TEST_F(RosbagTest, ABagCutInTheMiddleOfAChunkIsRefusedBeforeRosbagReadsIt) {
+  auto frames = test::shellGameFrames(4);
+  BagExportParams params;
+  params.compress = false;
+  exportBag(*frames, path("whole.bag"), params);
+  EXPECT_EQ(bagStructureProblem(path("whole.bag")), "");
+  params.compress = true;
+  exportBag(*frames, path("lz4.bag"), params);
+  EXPECT_EQ(bagStructureProblem(path("lz4.bag")), "");
+  {
+    // bz2, as `rosbag record --bz2` writes it.
+    rosbag::Bag bag(path("bz2.bag"), rosbag::bagmode::Write);
+    bag.setCompression(rosbag::compression::BZ2);
+    std_msgs::String hello;
+    hello.data = "hello";
+    for (int i = 0; i < 50; ++i) {
+      bag.write("/chatter", ::ros::Time(1.0 + i), hello);
+    }
+  }
+  EXPECT_EQ(bagStructureProblem(path("bz2.bag")), "");
+  // Cut halfway: inside the first chunk (a recording killed before it closed its bag).
+  const auto size = std::filesystem::file_size(path("whole.bag"));
+  std::filesystem::copy_file(path("whole.bag"), path("cut.bag"));
+  std::filesystem::resize_file(path("cut.bag"), size / 2);
+  try {
+    RosbagSource source(path("cut.bag"), Kinect2Topics{});
+    FAIL() << "played a bag cut in a chunk";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path("cut.bag") + ": not a readable rosbag ("),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(RosbagTest, LengthsThatOverrunTheirRecordAreRefused) {
+  // The fuzzer's finding: a connection record whose field is longer than its header made
+  // rosbag_storage read past its buffer (ros::Header::parse).
+  const std::string finding =
+      std::string(ANCHORLAB_SOURCE_DIR) + "/tests/fuzz/corpus/rosbag/finding-header-overflow.bag";
+  EXPECT_NE(bagStructureProblem(finding), "");
+  EXPECT_THROW(RosbagSource(finding, Kinect2Topics{}), InputError);
+  // Bytes of a one-frame bag's index changed, every 8th of its last 200: refused or read,
+  // never a crash (under ASan too).
+  auto frames = test::shellGameFrames(1);
+  BagExportParams params;
+  params.compress = false;
+  exportBag(*frames, path("small.bag"), params);
+  std::ifstream in(path("small.bag"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  for (std::size_t at = bytes.size() - 200; at < bytes.size(); at += 8) {
+    std::string damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x5a);
+    std::ofstream(path("damaged.bag"), std::ios::binary | std::ios::trunc) << damaged;
+    try {
+      RosbagSource source(path("damaged.bag"), Kinect2Topics{});
+      sensing::RgbdFrame frame;
+      while (source.next(frame)) {
+      }
+    } catch (const InputError&) {
+    }
+  }
 }
 
 TEST_F(RosbagTest, IncompleteAndBadFramesAreSkippedWithAWarning) {

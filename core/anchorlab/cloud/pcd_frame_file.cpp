@@ -118,6 +118,29 @@ std::string checkBody(const pcl::PCLPointCloud2& cloud, int data_type, std::uint
   return {};
 }
 
+// The DATA line's encoding, from the start of a PCD file, or a problem. PCL reads any other
+// word as ASCII and then, on a body that is not, loops forever in readBodyASCII (found by
+// fuzzing a PCD frame), so only PCL's three words are let through.
+std::string dataEncodingProblem(const std::string& head) {
+  const std::size_t data_line = head.rfind("DATA ", 0) == 0 ? 0 : head.find("\nDATA ");
+  if (data_line == std::string::npos) {
+    return "no DATA line";
+  }
+  const std::size_t start = head.find(' ', data_line + 1) + 1;
+  std::size_t end = head.find('\n', start);
+  if (end == std::string::npos) {
+    return "no body after the DATA line";
+  }
+  std::string word = head.substr(start, end - start);
+  while (!word.empty() && (word.back() == '\r' || word.back() == ' ')) {
+    word.pop_back();
+  }
+  if (word != "ascii" && word != "binary" && word != "binary_compressed") {
+    return "DATA is not ascii, binary or binary_compressed";
+  }
+  return {};
+}
+
 }  // namespace
 
 PcdFileCheck checkPcdFrameFile(const std::string& path) {
@@ -141,6 +164,16 @@ PcdFileCheck checkPcdFrameFile(const std::string& path) {
   check = checkHeader(cloud);
   if (!check.problem.empty()) {
     return check;
+  }
+  {
+    std::ifstream head_in(path, std::ios::binary);
+    std::string head(std::min<std::size_t>(data_idx + 1, 1 << 16), '\0');
+    head_in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(head_in.gcount()));
+    check.problem = dataEncodingProblem(head);
+    if (!check.problem.empty()) {
+      return check;
+    }
   }
   std::error_code error;
   const std::uint64_t size = std::filesystem::file_size(path, error);
@@ -185,6 +218,10 @@ std::string readPcdFrame(const std::string& path, cv::Mat& points, cv::Mat& bgr)
     const PcdFileCheck check = checkHeader(cloud);
     if (!check.problem.empty()) {
       return check.problem;
+    }
+    if (std::string problem = dataEncodingProblem(content.substr(0, header_end + 1));
+        !problem.empty()) {
+      return problem;
     }
     const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
     const std::string body =

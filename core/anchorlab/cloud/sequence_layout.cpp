@@ -34,6 +34,11 @@ std::string quoted(const std::string& text) {
 
 YAML::Node required(const YAML::Node& parent, const std::string& key, const std::string& where,
                     const std::string& path) {
+  if (!parent.IsMap()) {
+    // yaml-cpp throws on a key looked up in a scalar (found by fuzzing camera.yaml).
+    throw InputError(path + ": " + (where.empty() ? "the file" : where.substr(0, where.size() - 1)) +
+                     ": expected a mapping");
+  }
   const YAML::Node node = parent[key];
   if (!node) {
     throw InputError(path + ": " + where + key + ": missing");

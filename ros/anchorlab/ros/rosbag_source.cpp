@@ -12,6 +12,7 @@
 #include <anchorlab/common/error.hpp>
 #include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
+#include <anchorlab/ros/bag_structure.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 #include <anchorlab/ros/stamp_synchronizer.hpp>
 
@@ -30,6 +31,10 @@ struct RosbagSource::Playback {
 RosbagSource::RosbagSource(std::string path, Kinect2Topics topics)
     : path_(std::move(path)), topics_(std::move(topics)) {
   topics_.check();
+  // rosbag_storage trusts a bag's lengths; a damaged one is refused before it reads it.
+  if (const std::string problem = bagStructureProblem(path_); !problem.empty()) {
+    throw InputError(path_ + ": not a readable rosbag (" + problem + ")");
+  }
   rewind();
   rosbag::View clouds(playback_->bag, rosbag::TopicQuery(topics_.points()));
   cloud_count_ = clouds.size();
