@@ -12,6 +12,7 @@
 #include <anchorlab/pipeline/scenario_source.hpp>
 #include <anchorlab/pipeline/sequence_source.hpp>
 #include <anchorlab/sim/builtin_scenarios.hpp>
+#include <anchorlab/sim/generated_games_source.hpp>
 #include <anchorlab/sim/scenario_frame_source.hpp>
 
 #include "perception_inputs.hpp"
@@ -90,10 +91,11 @@ void addCommonOptions(QCommandLineParser& parser) {
                           }
                           return names;
                         }()) +
-                        ") or a scenario file (resources/schemas/scenario.schema.json); "
-                        "default: " +
+                        "), a scenario file (resources/schemas/scenario.schema.json), or "
+                        "games:SEED for generated shell games without end, seeds SEED, "
+                        "SEED + 1, …; default: " +
                         kDefaultScenario + ".",
-                    "NAME|FILE"});
+                    "NAME|FILE|games:SEED"});
   parser.addOption({"seed", "Redraws the scenario's random parts (shuffles, jitter, noise).", "S"});
   parser.addOption({"percepts",
                     "Percept sequence to play instead of a scenario (JSON Lines, "
@@ -186,6 +188,14 @@ std::unique_ptr<pipeline::PerceptSource> openInput(const InputChoice& input,
       return perceivingSource(rosFrames(parser), makePerception(params));
     case InputKind::kScenario:
       break;
+  }
+  if (const std::optional<std::uint64_t> first = sim::generatedGamesSeed(input.value)) {
+    if (perception == "oracle" || seed) {
+      throw InputError("--scenario " + input.value +
+                       ": generated games take PCL perception and their own seeds");
+    }
+    return perceivingSource(std::make_unique<sim::GeneratedGamesSource>(*first),
+                            makePerception(params));
   }
   return scenarioSource(sim::resolveScenario(input.value), seed, params,
                         perception == "oracle" ? nullptr : makePerception(params));

@@ -61,6 +61,11 @@ void configureParser(QCommandLineParser& parser) {
   parser.addOption(
       {"speed", "Playback speed relative to stream time (0 = as fast as possible).", "FACTOR"});
   parser.addOption({"exit-at-end", "Quit once the whole input has been played (scripted runs)."});
+  parser.addOption({"stats",
+                    "Append the run's figures to FILE once a minute, a JSON line each (frames, "
+                    "skipped frames, per-stage times, resident memory, the history's size; "
+                    "README \"Soak\").",
+                    "FILE"});
   parser.addOption({"screenshot",
                     "Play, save the whole window to FILE (PNG) once --after SECONDS of stream "
                     "time have been shown, and quit (works offscreen, with the 3-D stand-in).",
@@ -259,6 +264,9 @@ int guiCommand(int argc, char** argv) {
     }
     if (parser.isSet("query")) {
       window.askQuery(parser.value("query"));
+    }
+    if (parser.isSet("stats")) {
+      window.writeStatsTo(parser.value("stats"));
     }
     if (parser.isSet("labels")) {
       window.openLabelStore(parser.value("labels"),

@@ -17,6 +17,7 @@
 #include <anchorlab/pipeline/matcher_choice.hpp>
 #include <anchorlab/pipeline/perceiving_source.hpp>
 #include <anchorlab/pipeline/replay_runner.hpp>
+#include <anchorlab/pipeline/run_stats_log.hpp>
 #include <anchorlab/ros/node_link.hpp>
 #include <anchorlab/ros/ros_topic_source.hpp>
 
@@ -46,6 +47,8 @@ struct NodeOptions {
   double idle_exit_s = 0.0;
   /// Exit when this process is gone (the window that started the node); 0: never.
   pid_t parent = 0;
+  /// Where to append the run's figures once a minute (pipeline::RunStatsLog); empty: nowhere.
+  std::string stats_path;
 };
 
 NodeOptions nodeOptionsFrom(const QCommandLineParser& parser) {
@@ -66,6 +69,7 @@ NodeOptions nodeOptionsFrom(const QCommandLineParser& parser) {
       throw InputError("--parent-pid: expected a process id");
     }
   }
+  options.stats_path = parser.value("stats").toStdString();
   return options;
 }
 
@@ -103,6 +107,10 @@ int runNode(const QCommandLineParser& parser) {
   runner.setReasoner(reasoner);
   pipeline::AnnotationServer annotation;
   ros::NodeLink link(options.topics);
+  std::optional<pipeline::RunStatsLog> stats;
+  if (!options.stats_path.empty()) {
+    stats.emplace(options.stats_path, 60.0);
+  }
   std::printf("anchorlab ros: %s/%s/… → %s/{markers,particles,snapshot}; matcher %s; reasoner %s\n",
               options.camera.base.c_str(), options.camera.resolution.c_str(),
               options.topics.ns.c_str(), matcher->description().c_str(),
@@ -177,6 +185,10 @@ int runNode(const QCommandLineParser& parser) {
                                : camera.lastFrameId();
     link.publish(*last, last_header, camera.lastFrameId());
     ++processed;
+    if (stats) {
+      stats->add(*last, {{"anchors", static_cast<double>(system.world().anchors().size())},
+                         {"refused_requests", static_cast<double>(link.refusedRequests())}});
+    }
   }
   std::printf("anchorlab ros: %zu frames processed, %zu anchors\n", processed,
               system.world().anchors().size());
@@ -208,6 +220,10 @@ int rosNodeCommand(const QStringList& arguments) {
   parser.addOption({"ros-timeout",
                     "Exit after this many seconds without a frame (default: run until Ctrl+C).",
                     "SECONDS"});
+  parser.addOption({"stats",
+                    "Append the run's figures to FILE once a minute, a JSON line each (frames, "
+                    "skipped frames, per-stage times, resident memory; README \"Soak\").",
+                    "FILE"});
   parser.addOption({"parent-pid",
                     "Exit when process PID is gone (the window's own node, anchorlab --ros).",
                     "PID"});

@@ -142,6 +142,7 @@ add_library(anchorlab_core STATIC
   anchorlab/pipeline/snapshot_json.cpp
   anchorlab/pipeline/annotation_protocol.cpp
   anchorlab/pipeline/request_gate.cpp
+  anchorlab/pipeline/run_stats_log.cpp
   anchorlab/pipeline/annotation_session.cpp
   anchorlab/pipeline/run_report.cpp
   anchorlab/pipeline/hidden_object_log.cpp
@@ -171,6 +172,7 @@ add_library(anchorlab_core STATIC
   anchorlab/sim/scenario_variants.cpp
   anchorlab/sim/shell_game_generator.cpp
   anchorlab/sim/scenario_frame_source.cpp
+  anchorlab/sim/generated_games_source.cpp
 )
 add_library(anchorlab::core ALIAS anchorlab_core)
 target_include_directories(anchorlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

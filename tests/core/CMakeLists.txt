@@ -13,6 +13,7 @@ add_executable(anchorlab_core_tests
   learning/training_run_test.cpp
   learning/label_store_test.cpp
   learning/label_store_kill_test.cpp
+  learning/label_store_fault_test.cpp
   learning/label_store_class_labels_test.cpp
   learning/decision_kind_test.cpp
   learning/oracle_labeller_test.cpp

@@ -76,6 +76,15 @@ PcdFileCheck checkHeader(const pcl::PCLPointCloud2& cloud) {
     check.problem = "wrong fields (" + fieldNames(cloud) + "): no rgb or rgba field";
     return check;
   }
+  for (const pcl::PCLPointField* f : {field(cloud, "x"), field(cloud, "y"), field(cloud, "z"), colour}) {
+    // PCL lays fields out by the SIZE line, whatever TYPE says: a FLOAT32 field of SIZE 1 ends
+    // past the point (found by fuzzing a PCD frame: reading it overran the cloud).
+    if (std::uint64_t{f->offset} + 4 > cloud.point_step) {
+      check.problem = "wrong fields (" + fieldNames(cloud) + "): " + f->name +
+                      " is not 4 bytes inside the point (SIZE)";
+      return check;
+    }
+  }
   if (cloud.height <= 1 || cloud.width <= 1) {
     check.unorganized = true;
     check.problem = "unorganized cloud (" + std::to_string(cloud.width) + "×" +

@@ -184,6 +184,12 @@ LabelStore LabelStore::open(const std::string& path) {
     throw InputError(path + ": cannot open (" + message + ")");
   }
   sqlite3* db = database->handle;
+  if (sqlite3_db_readonly(db, "main") == 1) {
+    // SQLite fell back to reading: no label could be stored, and a store in WAL mode cannot
+    // even be read without writing beside it. Said now, not at the first label.
+    throw InputError(path + ": read-only; a label store must be one you may write (copy it into "
+                            "a folder of yours to add labels or train from it)");
+  }
   sqlite3_busy_timeout(db, sqlite::kBusyTimeoutMs);
   const bool empty = store_schema::checkReadable(db, path);
   // Refuses newer or foreign files before anything could be written.

@@ -21,10 +21,32 @@ class SqliteFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The last failure on `db` as one line, naming a full disk or a read-only file as such: SQLite
+/// says "disk I/O error" when a write is cut short at a file-size limit, which means the same.
+inline std::string failureText(sqlite3* db) {
+  const std::string message = sqlite3_errmsg(db);
+  const int code = sqlite3_extended_errcode(db);
+  const int system = sqlite3_system_errno(db);
+  // ENOSPC and EFBIG, and a write cut short without errno (a file at its size limit).
+  if ((code & 0xff) == SQLITE_FULL || code == SQLITE_IOERR_WRITE ||
+      ((code & 0xff) == SQLITE_IOERR && (system == 28 || system == 27))) {
+    return "disk full, or the file may not grow: " + message + "; what was stored before is kept";
+  }
+  if ((code & 0xff) == SQLITE_READONLY) {
+    return "read-only: " + message;
+  }
+  return message;
+}
+
 inline void exec(sqlite3* db, const char* sql) {
   char* message = nullptr;
   if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message != nullptr ? message : sqlite3_errmsg(db);
+    // sqlite3_exec's message for a full disk is as vague as sqlite3_errmsg's.
+    const int code = sqlite3_errcode(db) & 0xff;
+    const std::string text = message != nullptr && code != SQLITE_FULL && code != SQLITE_IOERR &&
+                                     code != SQLITE_READONLY
+                                 ? std::string(message)
+                                 : failureText(db);
     sqlite3_free(message);
     throw SqliteFailure(text);
   }
@@ -35,7 +57,7 @@ class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
-      throw SqliteFailure(sqlite3_errmsg(db));
+      throw SqliteFailure(failureText(db));
     }
   }
   ~Statement() { sqlite3_finalize(statement_); }
@@ -62,7 +84,7 @@ class Statement {
     if (rc == SQLITE_DONE) {
       return false;
     }
-    throw SqliteFailure(sqlite3_errmsg(db_));
+    throw SqliteFailure(failureText(db_));
   }
   void reset() {
     sqlite3_reset(statement_);
@@ -88,7 +110,7 @@ class Statement {
  private:
   void check(int rc) const {
     if (rc != SQLITE_OK) {
-      throw SqliteFailure(sqlite3_errmsg(db_));
+      throw SqliteFailure(failureText(db_));
     }
   }
 

@@ -24,6 +24,8 @@ class ScenarioFrameSource : public sensing::FrameSource {
   std::vector<std::string> truthIds() const override;
   bool next(sensing::RgbdFrame& frame) override;
   void rewind() override { next_ = 0; }
+  /// Moves past the next frame without rendering it; false at the end.
+  bool skip() { return next_ < player_.frameCount() ? (++next_, true) : false; }
 
   const ScenarioPlayer& player() const { return player_; }
   const Renderer& renderer() const { return renderer_; }

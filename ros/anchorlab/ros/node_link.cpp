@@ -70,6 +70,7 @@ void NodeLink::onRequest(const ::ros::MessageEvent<const std_msgs::String>& even
   if (!request) {
     warn(refusal);
   } else if (pending_.size() >= kMaxPending) {
+    ++queue_full_;
     warn(topics_.request() + ": " + std::to_string(kMaxPending) +
          " requests already wait for the next frame; dropped one from " +
          event.getPublisherName());

@@ -42,6 +42,11 @@ class NodeLink {
   /// not valid against the schema, over the publisher's rate, or the queue full), one line
   /// each, the first 8 and then one line counting the rest.
   std::vector<std::string> takeWarnings();
+  /// Requests refused since the start.
+  std::size_t refusedRequests() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return gate_.refusedCount() + queue_full_;
+  }
 
  private:
   void onRequest(const ::ros::MessageEvent<const std_msgs::String>& event);
@@ -63,6 +68,7 @@ class NodeLink {
   std::deque<pipeline::AnnotationRequest> pending_;
   std::vector<std::string> warnings_;
   std::size_t unsaid_warnings_ = 0;
+  std::size_t queue_full_ = 0;
   pipeline::RequestGate gate_;
 };
 

@@ -82,17 +82,6 @@ std::int32_t killAfter(const std::string& file, std::int32_t n, bool stop_at_n) 
   return last;
 }
 
-void expectNumberedDecisions(const LabelStore& store, std::size_t count) {
-  const std::vector<LabelRow> rows = store.rows();
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    const Decision decision = numberedDecision(static_cast<int>(i));
-    expectRowsOf(decision, rows, at, 0);
-    at += decision.candidates.size();
-  }
-  EXPECT_EQ(rows.size(), at);
-}
-
 TEST_F(LabelStoreTest, KilledProcessKeepsEveryDecisionItAdded) {
   const std::string file = path("killed.sqlite");
   constexpr std::int32_t kN = 25;

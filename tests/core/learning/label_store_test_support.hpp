@@ -147,6 +147,18 @@ inline std::string errorOf(Function function) {
   return "(no InputError)";
 }
 
+// The store holds exactly numberedDecision(0 .. count-1), in order.
+inline void expectNumberedDecisions(const LabelStore& store, std::size_t count) {
+  const std::vector<LabelRow> rows = store.rows();
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Decision decision = numberedDecision(static_cast<int>(i));
+    expectRowsOf(decision, rows, at, 0);
+    at += decision.candidates.size();
+  }
+  EXPECT_EQ(rows.size(), at);
+}
+
 class LabelStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include <QElapsedTimer>
@@ -11,6 +12,7 @@
 #include <QTimer>
 
 #include <anchorlab/learning/matcher_trainer.hpp>
+#include <anchorlab/pipeline/run_stats_log.hpp>
 #include <anchorlab/ui/anchor_thumbnails.hpp>
 #include <anchorlab/ui/pipeline_status.hpp>
 #include <anchorlab/ui/snapshot_history.hpp>
@@ -84,6 +86,9 @@ class MainWindow : public QMainWindow {
   /// Once a snapshot at stream time ≥ `after_s` has been shown (or the input ended before),
   /// saves the whole window to `path` (PNG) and emits screenshotTaken.
   void scheduleScreenshot(const QString& path, double after_s);
+  /// Appends the run's figures to `path` once a minute (pipeline::RunStatsLog, with the
+  /// history's size); throws InputError when the file cannot be opened.
+  void writeStatsTo(const QString& path);
   /// Saves the anchors of the shown snapshot to `path` (resources/schemas/anchors.schema.json);
   /// false (with the reason in errorText()) when there is none or the file cannot be written.
   bool exportAnchors(const QString& path);
@@ -269,6 +274,7 @@ class MainWindow : public QMainWindow {
   QString selected_anchor_;
   QString error_text_;
   QString screenshot_path_;
+  std::unique_ptr<pipeline::RunStatsLog> stats_;
   double screenshot_after_s_ = 0.0;
 };
 

@@ -41,6 +41,10 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   timeline_->setHeadFrame(snapshot->frame);
   timeline_->setAvailableFrames(history_.firstFrame(), history_.lastFrame());
   pace_.frameArrived(wall_clock_.elapsed());
+  if (stats_) {
+    stats_->add(*snapshot, {{"history_snapshots", static_cast<double>(history_.size())},
+                            {"history_view_mb", static_cast<double>(history_.viewBytes()) / (1 << 20)}});
+  }
   if (isFrozen() && (!latest_ || latest_->frame != snapshot->frame)) {
     // A frame still in flight when the freeze came in: annotation moves to it.
     camera_view_->setSelectedPercept({});
@@ -58,6 +62,10 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   if (!render_timer_.isActive()) {
     render_timer_.start();
   }
+}
+
+void MainWindow::writeStatsTo(const QString& path) {
+  stats_ = std::make_unique<pipeline::RunStatsLog>(path.toStdString(), 60.0);
 }
 
 void MainWindow::render() {
