@@ -8,6 +8,7 @@ add_executable(anchorlab_core_tests
   anchoring/motion_model_test.cpp
   anchoring/learned_matchers_test.cpp
   anchoring/matcher_io_test.cpp
+  anchoring/matcher_save_kill_test.cpp
   config/config_test.cpp
   learning/matcher_trainer_test.cpp
   learning/training_run_test.cpp

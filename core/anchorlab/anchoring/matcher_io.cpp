@@ -162,6 +162,7 @@ std::optional<MatcherMetadata> parseSidecar(const std::string& text, const std::
 
 std::optional<MatcherMetadata> readSidecar(const std::string& model_path) {
   const std::string path = sidecarPath(model_path);
+  settleInterruptedSave(model_path, path);
   std::ifstream in(path);
   if (!in) {
     return std::nullopt;

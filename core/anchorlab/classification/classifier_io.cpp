@@ -243,6 +243,7 @@ LoadedClassifier loadFeatureClassifier(const std::string& path) {
     throw InputError(path + ": no such classifier model file");
   }
   const std::string sidecar = classifierSidecarPath(path);
+  settleInterruptedSave(path, sidecar);
   std::ifstream in(sidecar);
   if (!in) {
     throw InputError(sidecar + ": missing; a feature classifier needs its sidecar (the labels)");

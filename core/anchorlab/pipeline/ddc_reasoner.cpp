@@ -16,6 +16,12 @@ std::string numberList(const Eigen::Vector3d& v) {
   return text;
 }
 
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", value);
+  return text;
+}
+
 bool isIdCharacter(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
 }
@@ -86,7 +92,8 @@ std::string DdcReasoner::description() const {
 
 std::vector<std::pair<std::string, anchoring::TrackBelief>> DdcReasoner::update(
     const anchoring::PermanentWorldModel& world, double time_s) {
-  std::vector<std::string> evidence;
+  // The stream time, which the model measures how long an anchor has been hidden by.
+  std::vector<std::string> evidence = {"observation(clock) ~= " + number(time_s)};
   std::vector<std::string> unseen;
   for (const anchoring::Anchor& anchor : world.anchors()) {
     const std::string atom = DdcFilter::atom(anchor.id);

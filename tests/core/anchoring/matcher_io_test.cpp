@@ -197,7 +197,8 @@ TEST_F(MatcherIo, AnSvmWhoseDecisionFunctionNamesAMissingSupportVectorIsRefused)
   for (const auto& [from, to, expected] :
        std::vector<std::tuple<std::string, std::string, std::string>>{
            {"      rows: 2\n", "      rows: 2000000000\n", "claims 2000000000×1 elements"},
-           {"      cols: 1\n", "      cols:%1\n", "size that is not a whole number"}}) {
+           {"      cols: 1\n", "      cols:%1\n", "lacks a whole-number rows, cols, a dt or its data"},
+           {"      data: ", "      da ta: ", "lacks a whole-number rows, cols, a dt or its data"}}) {
     std::string damaged = model;
     damaged.replace(damaged.find(from), from.size(), to);
     try {

@@ -5,12 +5,16 @@
 %   observation(pos(A)) ~= [X, Y, Z]                         anchor A observed here (metres)
 %   observation(attributes(A)) ~= attributes(Class, Colour, [SX, SY, SZ])
 %   observation(unseen(A)) ~= true                           anchor A known, not observed
+%   observation(clock) ~= T                                  the frame's stream time (s)
 % Beliefs the coupling reads back: pos(A) for the position of every anchor not observed, and
 % every binary fact about it (here: none; see occlusion.pl and shell-game.pl).
 
 % What the anchor is: copied from the newest observation, kept while unseen.
 attributes(A):t+1 ~ val(V) <- observation(attributes(A)) ~= V.
-attributes(A):t+1 ~ val(V) <- attributes(A):t ~= V, \+ observation(attributes(A)) ~= _.
+% Only while the filter still places it: a forgotten anchor's attributes go with it, or every
+% anchor ever seen would stay in every particle and each step grow slower (found by the soak).
+attributes(A):t+1 ~ val(V) <-
+    attributes(A):t ~= V, \+ observation(attributes(A)) ~= _, pos(A):t ~= _.
 
 % Initial belief and re-observation: an observed anchor is where it is seen, within the
 % camera's noise. The anchoring system already decided which anchor the percept is, so the
@@ -39,12 +43,16 @@ pos(A):t+1 ~ gaussian(P, Cov) <-
     hidden(A):t+1, \+ moved_while_hidden(A), \+ forgotten(A), pos(A):t ~= P, still_cov(Cov).
 moved_while_hidden(_) := fail.
 hidden_by_something(_) := fail.
-forgotten(A) := \+ hidden_by_something(A), hidden_steps(A):t+1 ~= N, forget_after(Max), N > Max.
+forgotten(A) :=
+    \+ hidden_by_something(A), hidden_since(A):t+1 ~= T0, observation(clock) ~= T,
+    forget_after(Max), T - T0 > Max.
 
-% Frames in a row the anchor has been hidden.
-hidden_steps(A):t+1 ~ val(N) <-
-    hidden(A):t+1, ( hidden_steps(A):t ~= N0 -> N is N0 + 1 ; N = 1 ).
-forget_after(150).             % frames: 5 s at 30 Hz
+% The stream time the anchor was last seen before it was hidden. In seconds, not frames: a
+% system that falls behind takes fewer frames a second, and counting frames it would forget
+% ever later, hold ever more anchors, and fall further behind (found by the soak).
+hidden_since(A):t+1 ~ val(T) <-
+    hidden(A):t+1, ( hidden_since(A):t ~= T0 -> T = T0 ; observation(clock) ~= T ).
+forget_after(5.0).             % seconds
 
 % Observation model: a reappearing anchor weighs each particle by how near the particle
 % believed it to be. Visible anchors give no weight (see pos/1 above).
