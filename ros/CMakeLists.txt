@@ -29,6 +29,7 @@ add_library(anchorlab_ros STATIC
   anchorlab/ros/stamp_synchronizer.cpp
   anchorlab/ros/rosbag_source.cpp
   anchorlab/ros/bag_structure.cpp
+  anchorlab/ros/message_layout.cpp
   anchorlab/ros/bag_export.cpp
   anchorlab/ros/ros_topic_source.cpp
   anchorlab/ros/ros_process.cpp

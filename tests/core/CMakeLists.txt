@@ -67,6 +67,7 @@ add_executable(anchorlab_cloud_tests
   cloud/pcd_sequence_writer_test.cpp
   cloud/pcd_sequence_source_test.cpp
   cloud/pcd_sequence_kill_test.cpp
+  cloud/pcd_sequence_vanish_test.cpp
   cloud/organized_segmenter_test.cpp
   cloud/perception_pipeline_test.cpp
   cloud/workspace_test.cpp

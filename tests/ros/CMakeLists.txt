@@ -7,6 +7,7 @@ add_executable(anchorlab_ros_tests
   stamp_synchronizer_test.cpp
   kinect2_messages_test.cpp
   rosbag_test.cpp
+  message_layout_test.cpp
   anchor_markers_test.cpp
 )
 target_link_libraries(anchorlab_ros_tests PRIVATE anchorlab_ros anchorlab_core GTest::gtest_main

@@ -75,6 +75,31 @@ TEST(SnapshotHistory, OverTheViewBudgetOldFramesLoseTheirImagesEventFramesLast) 
   EXPECT_NE(history.find(13)->view, nullptr);
 }
 
+TEST(SnapshotHistory, OldBeliefsLoseTheirParticlesWithinTheBudgetAndKeepTheirMeans) {
+  // Found by the soak: without images, snapshots of dozens of hidden anchors with 300 particles
+  // each still grew the history by 600 KB a frame.
+  SnapshotHistory history(1000, 200000);
+  for (std::size_t frame = 0; frame < 50; ++frame) {
+    auto snapshot = std::make_shared<pipeline::Snapshot>();
+    snapshot->frame = frame;
+    pipeline::AnchorSummary block;
+    block.id = "block-1";
+    anchoring::TrackBelief belief;
+    belief.mean_m = Eigen::Vector3d(0.1, 0.2, 0.0);
+    belief.particles.resize(1000);  // 32 KB or more
+    block.belief = belief;
+    snapshot->anchors.push_back(block);
+    history.add(snapshot);
+  }
+  EXPECT_EQ(history.size(), 50u);
+  EXPECT_LE(history.viewBytes(), 200000u);
+  EXPECT_EQ(history.find(49)->anchors[0].belief->particles.size(), 1000u);  // the newest keeps them
+  const auto& old = history.find(0)->anchors[0].belief;
+  ASSERT_TRUE(old.has_value());
+  EXPECT_TRUE(old->particles.empty());
+  EXPECT_DOUBLE_EQ(old->mean_m.y(), 0.2);
+}
+
 TEST(SnapshotHistory, AnEarlierFrameStartsOver) {
   SnapshotHistory history;
   for (std::size_t frame = 0; frame < 5; ++frame) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -127,6 +128,63 @@ std::string checkBody(const pcl::PCLPointCloud2& cloud, int data_type, std::uint
   return {};
 }
 
+// The sizes a PCD header claims, checked before PCL reads it: PCL's readHeader allocates
+// point size × width × height at once, so a COUNT of 10^27 asked for 800 GB (found by fuzzing
+// a PCD frame). Each SIZE and COUNT must be 1 to 1024, WIDTH and HEIGHT at most 65 536, and the
+// cloud at most 1 GiB. Returns the problem, or empty.
+std::string headerSizeProblem(const std::string& head) {
+  std::istringstream lines(head);
+  std::string line;
+  std::uint64_t point_bytes = 0;
+  std::vector<std::uint64_t> sizes;
+  std::vector<std::uint64_t> counts;
+  std::uint64_t width = 1;
+  std::uint64_t height = 1;
+  const auto numbers = [](std::istringstream& words, std::vector<std::uint64_t>& out) {
+    std::string word;
+    while (words >> word) {
+      if (word.size() > 6 || word.find_first_not_of("0123456789") != std::string::npos) {
+        return false;
+      }
+      out.push_back(std::stoull(word));
+    }
+    return true;
+  };
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    std::vector<std::uint64_t> values;
+    if (key == "SIZE" || key == "COUNT" || key == "WIDTH" || key == "HEIGHT") {
+      if (!numbers(words, values) || values.empty()) {
+        return "a " + key + " line that is not whole numbers of at most 6 digits";
+      }
+    }
+    if (key == "SIZE") {
+      sizes = values;
+    } else if (key == "COUNT") {
+      counts = values;
+    } else if (key == "WIDTH") {
+      width = values[0];
+    } else if (key == "HEIGHT") {
+      height = values[0];
+    } else if (key == "DATA") {
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t count = i < counts.size() ? counts[i] : 1;
+    if (sizes[i] < 1 || sizes[i] > 1024 || count < 1 || count > 1024) {
+      return "a field SIZE or COUNT outside 1 to 1024";
+    }
+    point_bytes += sizes[i] * count;
+  }
+  if (width > 65536 || height > 65536 || point_bytes * width * height > (std::uint64_t{1} << 30)) {
+    return "a cloud of more than 1 GiB or 65 536 points a side";
+  }
+  return {};
+}
+
 // The DATA line's encoding, from the start of a PCD file, or a problem. PCL reads any other
 // word as ASCII and then, on a body that is not, loops forever in readBodyASCII (found by
 // fuzzing a PCD frame), so only PCL's three words are let through.
@@ -160,6 +218,16 @@ PcdFileCheck checkPcdFrameFile(const std::string& path) {
   Eigen::Quaternionf orientation;
   int version = 0, data_type = 0;
   unsigned int data_idx = 0;
+  {
+    std::ifstream head_in(path, std::ios::binary);
+    std::string head(1 << 16, '\0');
+    head_in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(head_in.gcount()));
+    check.problem = headerSizeProblem(head);
+    if (!check.problem.empty()) {
+      return check;
+    }
+  }
   try {
     if (pcl::PCDReader().readHeader(path, cloud, origin, orientation, version, data_type,
                                     data_idx) != 0) {
@@ -215,6 +283,11 @@ std::string readPcdFrame(const std::string& path, cv::Mat& points, cv::Mat& bgr)
         data_line == std::string::npos ? std::string::npos : content.find('\n', data_line + 1);
     const bool ascii =
         header_end != std::string::npos && content.compare(data_line + 6, 5, "ascii") == 0;
+    if (std::string problem = headerSizeProblem(content.substr(0, std::min<std::size_t>(
+            content.size(), header_end == std::string::npos ? 1 << 16 : header_end + 1)));
+        !problem.empty()) {
+      return problem;
+    }
     std::istringstream stream(
         ascii || header_end == std::string::npos ? content : content.substr(0, header_end + 1));
     Eigen::Vector4f origin;

@@ -32,6 +32,8 @@ class DdcReasoner : public Reasoner {
   std::vector<std::pair<std::string, anchoring::TrackBelief>> update(
       const anchoring::PermanentWorldModel& world, double time_s) override;
   std::vector<ReasonerAnswer> query(const std::string& goal) const override;
+  /// Anchors the filter holds a belief about now (observed once, not yet let go).
+  std::size_t trackedCount() const { return known_.size(); }
 
  private:
   /// The belief about `ids` (not observed) from the particles' pos/1, with the relations.

@@ -1,4 +1,6 @@
+#include <cstdint>
 #include <optional>
+#include <vector>
 #include <set>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -13,10 +15,34 @@
 #include <anchorlab/ros/camera_pose.hpp>
 #include <anchorlab/ros/kinect2_messages.hpp>
 #include <anchorlab/ros/bag_structure.hpp>
+#include <anchorlab/ros/message_layout.hpp>
 #include <anchorlab/ros/rosbag_source.hpp>
 #include <anchorlab/ros/stamp_synchronizer.hpp>
 
 namespace anchorlab::ros {
+
+namespace {
+
+// The message, after its bytes were checked against its layout (message_layout): roscpp's
+// deserializer trusts array lengths. Null for a message of another type, as instantiate().
+// Throws InputError for a damaged one.
+template <typename Message>
+boost::shared_ptr<Message> checkedInstance(const rosbag::MessageInstance& m, MessageLayout layout) {
+  if (!m.isType<Message>()) {
+    return nullptr;
+  }
+  std::vector<std::uint8_t> bytes(m.size());
+  ::ros::serialization::OStream stream(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(stream);
+  if (const std::string problem = messageLayoutProblem(layout, bytes.data(), bytes.size());
+      !problem.empty()) {
+    throw InputError("a damaged message (" + problem + ")");
+  }
+  return m.instantiate<Message>();
+}
+
+}  // namespace
+
 
 struct RosbagSource::Playback {
   rosbag::Bag bag;
@@ -74,8 +100,13 @@ void RosbagSource::rewind() {
   // The camera's pose first: it holds for every frame.
   rosbag::View tf(playback_->bag, rosbag::TopicQuery(Kinect2Topics::kTfStatic));
   for (const rosbag::MessageInstance& m : tf) {
-    if (const auto message = m.instantiate<tf2_msgs::TFMessage>()) {
-      addCameraPoses(*message, playback_->poses);
+    try {
+      if (const auto message = checkedInstance<tf2_msgs::TFMessage>(m, MessageLayout::kTfMessage)) {
+        addCameraPoses(*message, playback_->poses);
+      }
+    } catch (const std::exception& e) {
+      warnings_.push_back(path_ + ": " + std::string(Kinect2Topics::kTfStatic) +
+                          ": unreadable message skipped (" + e.what() + ")");
     }
   }
   playback_->view = std::make_unique<rosbag::View>(
@@ -92,14 +123,14 @@ bool RosbagSource::next(sensing::RgbdFrame& frame) {
     std::optional<Kinect2Set> done;
     try {
       if (m.getTopic() == topics_.points()) {
-        if (const auto message = m.instantiate<sensor_msgs::PointCloud2>()) {
+        if (const auto message = checkedInstance<sensor_msgs::PointCloud2>(m, MessageLayout::kPointCloud2)) {
           done = p.sync.add(message);
         }
       } else if (m.getTopic() == topics_.cameraInfo()) {
-        if (const auto message = m.instantiate<sensor_msgs::CameraInfo>()) {
+        if (const auto message = checkedInstance<sensor_msgs::CameraInfo>(m, MessageLayout::kCameraInfo)) {
           done = p.sync.add(message);
         }
-      } else if (const auto message = m.instantiate<sensor_msgs::Image>()) {
+      } else if (const auto message = checkedInstance<sensor_msgs::Image>(m, MessageLayout::kImage)) {
         done =
             m.getTopic() == topics_.color() ? p.sync.addColor(message) : p.sync.addDepth(message);
       }

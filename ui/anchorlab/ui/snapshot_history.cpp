@@ -11,10 +11,28 @@ bool frameLess(const SnapshotPtr& snapshot, std::size_t frame) {
 }
 
 /// The same snapshot without its view.
+// Without its images, cloud and outlines, and without the particles of its beliefs (their
+// means and covariances stay): the parts that make an old snapshot heavy.
 SnapshotPtr withoutView(const SnapshotPtr& snapshot) {
   auto copy = std::make_shared<pipeline::Snapshot>(*snapshot);
   copy->view.reset();
+  for (pipeline::AnchorSummary& anchor : copy->anchors) {
+    if (anchor.belief) {
+      anchor.belief->particles.clear();
+      anchor.belief->particles.shrink_to_fit();
+    }
+  }
   return copy;
+}
+
+std::size_t particleBytesOf(const pipeline::Snapshot& snapshot) {
+  std::size_t bytes = 0;
+  for (const pipeline::AnchorSummary& anchor : snapshot.anchors) {
+    if (anchor.belief) {
+      bytes += anchor.belief->particles.size() * sizeof(anchoring::WeightedPosition);
+    }
+  }
+  return bytes;
 }
 
 }  // namespace
@@ -23,11 +41,15 @@ SnapshotHistory::SnapshotHistory(std::size_t max_frames, std::size_t max_view_by
     : max_frames_(std::max<std::size_t>(1, max_frames)), max_view_bytes_(max_view_bytes) {}
 
 std::size_t SnapshotHistory::viewBytesOf(const pipeline::Snapshot& snapshot) {
+  // The particles count too: with dozens of hidden anchors they outweighed what was left of a
+  // snapshot without its images, and the history grew by 600 KB a frame (found by the soak).
+  const std::size_t particles = particleBytesOf(snapshot);
   if (!snapshot.view) {
-    return 0;
+    return particles;
   }
   const pipeline::FrameView& view = *snapshot.view;
-  return view.bgr.total() * view.bgr.elemSize() + view.depth_mm.total() * view.depth_mm.elemSize() +
+  return particles + view.bgr.total() * view.bgr.elemSize() +
+         view.depth_mm.total() * view.depth_mm.elemSize() +
          view.cloud_points.size() * (sizeof(Eigen::Vector3f) + 3);
 }
 
@@ -61,7 +83,8 @@ void SnapshotHistory::enforceViewBudget() {
   for (const bool strip_events : {false, true}) {
     for (std::size_t i = 0; i + 1 < snapshots_.size() && view_bytes_ > max_view_bytes_; ++i) {
       SnapshotPtr& snapshot = snapshots_[i];
-      if (!snapshot->view || (!strip_events && !snapshot->events.empty())) {
+      if ((!snapshot->view && particleBytesOf(*snapshot) == 0) ||
+          (!strip_events && !snapshot->events.empty())) {
         continue;
       }
       view_bytes_ -= viewBytesOf(*snapshot);

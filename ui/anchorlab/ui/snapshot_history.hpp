@@ -10,9 +10,10 @@ namespace anchorlab::ui {
 /// The recent snapshots of a run, so the window can step back and jump to an event's frame.
 ///
 /// Bounded twice: at most `max_frames` snapshots, and at most `max_view_bytes` of frame views
-/// (images and clouds, about 2 MB a frame at 512 × 424). Over the view budget, the oldest frames
-/// lose their views first — frames with events last, so the frames a user jumps to from the
-/// event log keep their images longest — and keep anchors, beliefs and events.
+/// and belief particles (images and clouds, about 2 MB a frame at 512 × 424; 300 particles are
+/// 12 KB per hidden anchor). Over the budget, the oldest frames lose their views and particles
+/// first — frames with events last, so the frames a user jumps to from the event log keep their
+/// images longest — and keep anchors, beliefs (mean and covariance) and events.
 class SnapshotHistory {
  public:
   static constexpr std::size_t kDefaultMaxFrames = 20000;

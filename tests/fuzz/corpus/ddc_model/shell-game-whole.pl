@@ -23,7 +23,13 @@ attributes(A):t+1 ~ val(V) <-
 pos(A):t+1 ~ gaussian(P, Cov) <- observation(pos(A)) ~= P, observed_cov(Cov).
 
 % Hidden: a known anchor the camera does not see this frame.
-hidden(A):t+1 <- observation(unseen(A)) ~= true, pos(A):t ~= _.
+% Not for ever, whatever hides it: after give_up_after/1 seconds an anchor is let go even
+% under a cup or behind an occluder, so the filter's work stays bounded over a long session (in
+% the soak's hour of games, each game's objects were "behind" the next game's cups and piled
+% up). The anchor stays in the permanent world model; the matcher can still re-acquire it.
+hidden(A):t+1 <- observation(unseen(A)) ~= true, pos(A):t ~= _, \+ hidden_too_long(A).
+hidden_too_long(A) :=
+    hidden_since(A):t ~= T0, observation(clock) ~= T, give_up_after(Max), T - T0 > Max.
 
 % Where the anchor was seen last: the observation, kept while it is hidden. The models read it,
 % and place_of/2, where they mean where the camera saw something: reading pos/1 itself would
@@ -53,6 +59,7 @@ forgotten(A) :=
 hidden_since(A):t+1 ~ val(T) <-
     hidden(A):t+1, ( hidden_since(A):t ~= T0 -> T = T0 ; observation(clock) ~= T ).
 forget_after(5.0).             % seconds
+give_up_after(120.0).          % seconds
 
 % Observation model: a reappearing anchor weighs each particle by how near the particle
 % believed it to be. Visible anchors give no weight (see pos/1 above).
