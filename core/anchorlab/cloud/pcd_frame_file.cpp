@@ -131,7 +131,7 @@ std::string checkBody(const pcl::PCLPointCloud2& cloud, int data_type, std::uint
 // The sizes a PCD header claims, checked before PCL reads it: PCL's readHeader allocates
 // point size × width × height at once, so a COUNT of 10^27 asked for 800 GB (found by fuzzing
 // a PCD frame). Each SIZE and COUNT must be 1 to 1024, WIDTH and HEIGHT at most 65 536, and the
-// cloud at most 1 GiB. Returns the problem, or empty.
+// cloud (by WIDTH × HEIGHT and by POINTS) at most 1 GiB. Returns the problem, or empty.
 std::string headerSizeProblem(const std::string& head) {
   std::istringstream lines(head);
   std::string line;
@@ -140,6 +140,7 @@ std::string headerSizeProblem(const std::string& head) {
   std::vector<std::uint64_t> counts;
   std::uint64_t width = 1;
   std::uint64_t height = 1;
+  std::uint64_t points = 0;
   const auto numbers = [](std::istringstream& words, std::vector<std::uint64_t>& out) {
     std::string word;
     while (words >> word) {
@@ -155,7 +156,7 @@ std::string headerSizeProblem(const std::string& head) {
     std::string key;
     words >> key;
     std::vector<std::uint64_t> values;
-    if (key == "SIZE" || key == "COUNT" || key == "WIDTH" || key == "HEIGHT") {
+    if (key == "SIZE" || key == "COUNT" || key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       if (!numbers(words, values) || values.empty()) {
         return "a " + key + " line that is not whole numbers of at most 6 digits";
       }
@@ -168,6 +169,8 @@ std::string headerSizeProblem(const std::string& head) {
       width = values[0];
     } else if (key == "HEIGHT") {
       height = values[0];
+    } else if (key == "POINTS") {
+      points = values[0];  // PCL sizes the cloud by it too (found by fuzzing: 1.9 billion)
     } else if (key == "DATA") {
       break;
     }
@@ -179,7 +182,9 @@ std::string headerSizeProblem(const std::string& head) {
     }
     point_bytes += sizes[i] * count;
   }
-  if (width > 65536 || height > 65536 || point_bytes * width * height > (std::uint64_t{1} << 30)) {
+  const std::uint64_t most = std::max(width * height, points);
+  if (width > 65536 || height > 65536 ||
+      std::max<std::uint64_t>(point_bytes, 16) * most > (std::uint64_t{1} << 30)) {
     return "a cloud of more than 1 GiB or 65 536 points a side";
   }
   return {};
@@ -191,12 +196,12 @@ std::string headerSizeProblem(const std::string& head) {
 std::string dataEncodingProblem(const std::string& head) {
   const std::size_t data_line = head.rfind("DATA ", 0) == 0 ? 0 : head.find("\nDATA ");
   if (data_line == std::string::npos) {
-    return "no DATA line";
+    return "not a readable PCD file (no DATA line)";
   }
   const std::size_t start = head.find(' ', data_line + 1) + 1;
   std::size_t end = head.find('\n', start);
   if (end == std::string::npos) {
-    return "no body after the DATA line";
+    return "not a readable PCD file (nothing after its DATA line)";
   }
   std::string word = head.substr(start, end - start);
   while (!word.empty() && (word.back() == '\r' || word.back() == ' ')) {
@@ -223,7 +228,12 @@ PcdFileCheck checkPcdFrameFile(const std::string& path) {
     std::string head(1 << 16, '\0');
     head_in.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(head_in.gcount()));
+    // Both before PCL reads the header: PCL reads on past a DATA line it does not know, and a
+    // second header after it may claim any size (found by fuzzing).
     check.problem = headerSizeProblem(head);
+    if (check.problem.empty()) {
+      check.problem = dataEncodingProblem(head);
+    }
     if (!check.problem.empty()) {
       return check;
     }
@@ -283,9 +293,13 @@ std::string readPcdFrame(const std::string& path, cv::Mat& points, cv::Mat& bgr)
         data_line == std::string::npos ? std::string::npos : content.find('\n', data_line + 1);
     const bool ascii =
         header_end != std::string::npos && content.compare(data_line + 6, 5, "ascii") == 0;
-    if (std::string problem = headerSizeProblem(content.substr(0, std::min<std::size_t>(
-            content.size(), header_end == std::string::npos ? 1 << 16 : header_end + 1)));
-        !problem.empty()) {
+    const std::string head = content.substr(
+        0, std::min<std::size_t>(content.size(),
+                                 header_end == std::string::npos ? 1 << 16 : header_end + 1));
+    if (std::string problem = headerSizeProblem(head); !problem.empty()) {
+      return problem;
+    }
+    if (std::string problem = dataEncodingProblem(head); !problem.empty()) {
       return problem;
     }
     std::istringstream stream(

@@ -151,7 +151,7 @@ TEST_F(SequenceTest, BadFramesAreSkippedWithAWarningNamingTheFile) {
       path("f_1.pcd") + ": truncated: ",
       path("f_2.pcd") + ": wrong fields (x y z): no rgb or rgba field, skipped",
       path("f_3.pcd") + ": unorganized cloud (3072×1); a frame needs an organized one",
-      path("f_4.pcd") + ": not a readable PCD file, skipped", path("f_6.pcd") + ": truncated: "};
+      path("f_4.pcd") + ": not a readable PCD file (no DATA line)", path("f_6.pcd") + ": truncated: "};
   ASSERT_EQ(warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(warnings[i].rfind(expected[i], 0), 0u) << warnings[i];
