@@ -41,12 +41,8 @@ inline std::string failureText(sqlite3* db) {
 inline void exec(sqlite3* db, const char* sql) {
   char* message = nullptr;
   if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    // sqlite3_exec's message for a full disk is as vague as sqlite3_errmsg's.
-    const int code = sqlite3_errcode(db) & 0xff;
-    const std::string text = message != nullptr && code != SQLITE_FULL && code != SQLITE_IOERR &&
-                                     code != SQLITE_READONLY
-                                 ? std::string(message)
-                                 : failureText(db);
+    // The same text as sqlite3_exec's message, with a full disk or read-only file named.
+    const std::string text = failureText(db);
     sqlite3_free(message);
     throw SqliteFailure(text);
   }
