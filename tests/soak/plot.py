@@ -59,7 +59,8 @@ def verdict(name, lines):
     extra = lines[-1].get("extra", {})
     if "history_snapshots" in extra:
         most = max(line["extra"]["history_snapshots"] for line in lines)
-        most_mb = max(line["extra"]["history_view_mb"] for line in lines)
+        most_mb = max(line["extra"].get("history_mb", line["extra"]["history_view_mb"])
+                      for line in lines)
         ok = most <= 20000 and most_mb <= 768
         out.append(f"history at most {most:.0f} snapshots, {most_mb:.0f} MB of images "
                    f"({'within' if ok else 'OVER'} the 20 000 / 768 MB bound)")

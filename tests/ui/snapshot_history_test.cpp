@@ -51,13 +51,15 @@ TEST(SnapshotHistory, KeepsAtMostMaxFramesDroppingTheOldest) {
 }
 
 TEST(SnapshotHistory, OverTheViewBudgetOldFramesLoseTheirImagesEventFramesLast) {
-  // Room for three views: of ten frames, the two with events and the newest keep theirs.
-  SnapshotHistory history(100, 3 * 30000);
+  // Room for three views and what the rest of 14 small snapshots takes: of ten frames, the two
+  // with events and the newest keep theirs.
+  constexpr std::size_t kBudget = 3 * 30000 + 10000;
+  SnapshotHistory history(100, kBudget);
   for (std::size_t frame = 0; frame < 10; ++frame) {
     history.add(snapshotOf(frame, frame == 2 || frame == 6));
   }
   EXPECT_EQ(history.size(), 10u);
-  EXPECT_LE(history.viewBytes(), 3u * 30000u);
+  EXPECT_LE(history.bytes(), kBudget);
   EXPECT_NE(history.find(2)->view, nullptr);
   EXPECT_NE(history.find(6)->view, nullptr);
   EXPECT_NE(history.find(9)->view, nullptr);
@@ -70,7 +72,7 @@ TEST(SnapshotHistory, OverTheViewBudgetOldFramesLoseTheirImagesEventFramesLast) 
   for (std::size_t frame = 10; frame < 14; ++frame) {
     history.add(snapshotOf(frame, true));
   }
-  EXPECT_LE(history.viewBytes(), 3u * 30000u);
+  EXPECT_LE(history.bytes(), kBudget);
   EXPECT_EQ(history.find(2)->view, nullptr);
   EXPECT_NE(history.find(13)->view, nullptr);
 }
@@ -92,12 +94,39 @@ TEST(SnapshotHistory, OldBeliefsLoseTheirParticlesWithinTheBudgetAndKeepTheirMea
     history.add(snapshot);
   }
   EXPECT_EQ(history.size(), 50u);
-  EXPECT_LE(history.viewBytes(), 200000u);
+  EXPECT_LE(history.bytes(), 200000u);
   EXPECT_EQ(history.find(49)->anchors[0].belief->particles.size(), 1000u);  // the newest keeps them
   const auto& old = history.find(0)->anchors[0].belief;
   ASSERT_TRUE(old.has_value());
   EXPECT_TRUE(old->particles.empty());
   EXPECT_DOUBLE_EQ(old->mean_m.y(), 0.2);
+}
+
+TEST(SnapshotHistory, PastTheBudgetWithoutViewsTheOldestFramesGo) {
+  // Found by the soak: 74 anchors of the world model in every snapshot are 30 KB a frame, so a
+  // history bounded only by its frame count grew for 20 000 frames after its views were gone.
+  auto heavy = [](std::size_t frame) {
+    auto snapshot = std::make_shared<pipeline::Snapshot>();
+    snapshot->frame = frame;
+    snapshot->anchors.resize(100);
+    return snapshot;
+  };
+  const std::size_t each = SnapshotHistory::restBytesOf(*heavy(0));
+  EXPECT_GT(each, 100 * sizeof(pipeline::AnchorSummary) - 1);
+  SnapshotHistory history(1000, 10 * each);
+  for (std::size_t frame = 0; frame < 50; ++frame) {
+    history.add(heavy(frame));
+    EXPECT_LE(history.bytes(), 10 * each);
+  }
+  EXPECT_EQ(history.size(), 10u);
+  EXPECT_EQ(history.firstFrame(), 40u);
+  EXPECT_EQ(history.lastFrame(), 49u);
+  // One snapshot larger than the whole budget is still kept: the window shows the newest.
+  SnapshotHistory tiny(1000, each / 2);
+  tiny.add(heavy(0));
+  tiny.add(heavy(1));
+  EXPECT_EQ(tiny.size(), 1u);
+  EXPECT_EQ(tiny.lastFrame(), 1u);
 }
 
 TEST(SnapshotHistory, AnEarlierFrameStartsOver) {

@@ -43,7 +43,8 @@ void MainWindow::onSnapshot(const SnapshotPtr& snapshot) {
   pace_.frameArrived(wall_clock_.elapsed());
   if (stats_) {
     stats_->add(*snapshot, {{"history_snapshots", static_cast<double>(history_.size())},
-                            {"history_view_mb", static_cast<double>(history_.viewBytes()) / (1 << 20)}});
+                            {"history_view_mb", static_cast<double>(history_.viewBytes()) / (1 << 20)},
+                            {"history_mb", static_cast<double>(history_.bytes()) / (1 << 20)}});
   }
   if (isFrozen() && (!latest_ || latest_->frame != snapshot->frame)) {
     // A frame still in flight when the freeze came in: annotation moves to it.

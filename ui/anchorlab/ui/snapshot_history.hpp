@@ -9,18 +9,20 @@ namespace anchorlab::ui {
 
 /// The recent snapshots of a run, so the window can step back and jump to an event's frame.
 ///
-/// Bounded twice: at most `max_frames` snapshots, and at most `max_view_bytes` of frame views
-/// and belief particles (images and clouds, about 2 MB a frame at 512 × 424; 300 particles are
-/// 12 KB per hidden anchor). Over the budget, the oldest frames lose their views and particles
-/// first — frames with events last, so the frames a user jumps to from the event log keep their
-/// images longest — and keep anchors, beliefs (mean and covariance) and events.
+/// Bounded twice: at most `max_frames` snapshots, and at most `max_bytes` of memory in all —
+/// frame views (images and clouds, about 2 MB a frame at 512 × 424), belief particles (300 are
+/// 12 KB per hidden anchor) and the rest (a few hundred bytes per anchor of the world model).
+/// Over the budget, the oldest frames lose their views and particles first — frames with events
+/// last, so the frames a user jumps to from the event log keep their images longest — and keep
+/// anchors, beliefs (mean and covariance) and events; when that is not enough, the oldest frames
+/// go.
 class SnapshotHistory {
  public:
   static constexpr std::size_t kDefaultMaxFrames = 20000;
-  static constexpr std::size_t kDefaultMaxViewBytes = std::size_t{768} << 20;
+  static constexpr std::size_t kDefaultMaxBytes = std::size_t{768} << 20;
 
   explicit SnapshotHistory(std::size_t max_frames = kDefaultMaxFrames,
-                           std::size_t max_view_bytes = kDefaultMaxViewBytes);
+                           std::size_t max_bytes = kDefaultMaxBytes);
 
   /// Appends `snapshot`. One of the newest frame replaces it (an annotation re-decided the
   /// frame); one of an earlier frame (a restart, a new source) starts the history over. Null is
@@ -37,18 +39,26 @@ class SnapshotHistory {
   /// Frame numbers of the oldest and newest snapshot kept; 0 when empty.
   std::size_t firstFrame() const;
   std::size_t lastFrame() const;
-  /// Bytes of the frame views kept.
+  /// Bytes of the frame views and particles kept.
   std::size_t viewBytes() const { return view_bytes_; }
+  /// Bytes kept in all, views and the rest: at most the budget (or one snapshot's, if larger).
+  std::size_t bytes() const { return view_bytes_ + rest_bytes_; }
 
-  /// The memory a snapshot's view takes, bytes (0 without one).
+  /// The memory a snapshot's view and particles take, bytes.
   static std::size_t viewBytesOf(const pipeline::Snapshot& snapshot);
+  /// The memory the rest of a snapshot takes (itself, its anchors, percepts, events, …), bytes;
+  /// an estimate from the containers' capacities.
+  static std::size_t restBytesOf(const pipeline::Snapshot& snapshot);
 
  private:
-  void enforceViewBudget();
+  void count(const pipeline::Snapshot& snapshot);
+  void forget(const pipeline::Snapshot& snapshot);
+  void enforceBudget();
 
   std::size_t max_frames_;
-  std::size_t max_view_bytes_;
+  std::size_t max_bytes_;
   std::size_t view_bytes_ = 0;
+  std::size_t rest_bytes_ = 0;
   /// Oldest first, frames strictly increasing.
   std::deque<SnapshotPtr> snapshots_;
 };
