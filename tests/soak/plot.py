@@ -62,7 +62,7 @@ def verdict(name, lines):
         most_mb = max(line["extra"].get("history_mb", line["extra"]["history_view_mb"])
                       for line in lines)
         ok = most <= 20000 and most_mb <= 768
-        out.append(f"history at most {most:.0f} snapshots, {most_mb:.0f} MB of images "
+        out.append(f"history at most {most:.0f} snapshots, {most_mb:.0f} MB "
                    f"({'within' if ok else 'OVER'} the 20 000 / 768 MB bound)")
     if "anchors" in extra:
         out.append(f"anchors {lines[0]['extra']['anchors']:.0f} → {extra['anchors']:.0f}; "
