@@ -3,8 +3,13 @@
 // mode. The window shows the node's snapshots with the camera's images and the node's particles,
 // and annotation through its widgets is decided by the node and stored here.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <mutex>
 #include <optional>
+
+#include <csignal>
 
 #include <QAction>
 #include <QSignalSpy>
@@ -33,6 +38,12 @@ namespace anchorlab::ros {
 namespace {
 
 constexpr int kFrameTimeoutMs = 60000;
+
+bool logSays(const std::filesystem::path& log, const std::string& text) {
+  std::ifstream in(log);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return all.find(text) != std::string::npos;
+}
 
 TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
@@ -199,7 +210,83 @@ TEST(MonitorMode, ShowsTheNodeLiveAndAnnotatesAgainstIt) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return controller.isPlaying(); }, 10000));
   playUntil(3.6);
   EXPECT_GT(window.latestSnapshot()->frame, frozen->frame);
-  std::filesystem::remove_all(dir);
+  if (HasFatalFailure()) {
+    return;
+  }
+
+  // The master dies during annotation. ROS 1 connects publishers and subscribers directly, so
+  // the node and the window go on talking without it: the window says the master is gone, and
+  // a decision made meanwhile is decided by the node and stored here.
+  QSignalSpy status(&controller, &ui::ReplayController::sourceStatus);
+  window.findChild<QAction*>(QStringLiteral("freeze_action"))->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !controller.isPlaying(); }, 10000));
+  // roslaunch runs the master in a session of its own: it is the master's process that dies.
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ::ros::this_node::getName();
+  ASSERT_TRUE(::ros::master::execute("getPid", args, result, payload, false));
+  ASSERT_EQ(::kill(static_cast<int>(payload), SIGKILL), 0);
+  const auto statusSays = [&](const char* text) {
+    for (const QList<QVariant>& change : status) {
+      if (change.at(0).toString().contains(QLatin1String(text))) {
+        return true;
+      }
+    }
+    return false;
+  };
+  const auto statuses = [&] {
+    std::string all;
+    for (const QList<QVariant>& change : status) {
+      all += " '" + change.at(0).toString().toStdString() + "'";
+    }
+    return all;
+  };
+  ASSERT_TRUE(QTest::qWaitFor([&] { return statusSays("waiting for the ROS master"); }, 20000))
+      << "the window did not say the master is gone; it said" << statuses();
+  const ui::SnapshotPtr orphaned = window.latestSnapshot();
+  std::optional<std::size_t> target;
+  for (std::size_t i = 0; i < orphaned->percepts.size() && !target; ++i) {
+    if (orphaned->percepts[i].action == anchoring::AnchoringAction::kReacquire) {
+      target = i;
+    }
+  }
+  ASSERT_TRUE(target.has_value());
+  const QString percept_id = QString::fromStdString(orphaned->percepts[*target].percept_id);
+  QSignalSpy candidates(&controller, &ui::ReplayController::candidatesReady);
+  controller.requestCandidates(orphaned->frame, percept_id, 3, -1.0);
+  ASSERT_TRUE(candidates.wait(20000)) << "no candidates from the node without a master";
+  const auto offered = candidates.takeFirst().at(1).value<ui::CandidateList>();
+  ASSERT_FALSE(offered.empty());
+  QSignalSpy redecided_spy(&controller, &ui::ReplayController::frameAnnotated);
+  controller.annotate(orphaned->frame, percept_id, offered,
+                      QString::fromStdString(offered.front().anchor_id), 1.0);
+  ASSERT_TRUE(redecided_spy.wait(20000)) << "the node did not decide without a master";
+  EXPECT_EQ(learning::LabelStore::open(store_path.toStdString()).rows().size(), offered.size())
+      << "the decision's labels are stored here";
+
+  // The master comes back on its port: the window sees it, and the node plays on.
+  status.clear();
+  roscore.stop();  // roslaunch and rosout, left without their master
+  test::ChildProcess roscore_again({"roscore", "-p", std::to_string(port)},
+                                   (dir / "ros-again.log").string());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return statusSays("receiving"); }, 30000))
+      << "the window did not see the master come back; it said" << statuses();
+  // roscpp does not tell a new master what it published; a camera driver restarted with the
+  // master would, and the node and the window find it again.
+  camera.advertise();
+  ASSERT_TRUE(test::waitFor([&] { return camera.subscribers() >= 2; }, 60))
+      << "the node and the window did not find the camera again; see " << dir / "node.log";
+  // A request the node takes while it advertises again may be lost (the window would say so);
+  // a person would try again, the test waits for the node.
+  ASSERT_TRUE(test::waitFor([&] { return logSays(dir / "node.log", "advertised again"); }, 30));
+  window.findChild<QAction*>(QStringLiteral("freeze_action"))->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return controller.isPlaying(); }, 10000));
+  playUntil(4.0);
+  EXPECT_GT(window.latestSnapshot()->frame, orphaned->frame);
+  EXPECT_EQ(learning::LabelStore::open(store_path.toStdString()).rows().size(), offered.size())
+      << "the labels given while the master was gone are kept";
+  if (!HasFailure()) {
+    std::filesystem::remove_all(dir);  // kept otherwise, for the node's and roscore's logs
+  }
 }
 
 }  // namespace

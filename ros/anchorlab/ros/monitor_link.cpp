@@ -264,8 +264,10 @@ pipeline::AnnotationReply MonitorLink::ask(pipeline::AnnotationRequest request, 
   std::unique_lock<std::mutex> lock(state_->mutex);
   request.client = state_->client;
   request.id = state_->next_id++;
-  // A request published before the node's subscriber connected would be lost.
-  while (!state_->requests_pub || state_->requests_pub.getNumSubscribers() == 0) {
+  // A request published before the node's subscriber connected would be lost, and so would a
+  // reply published before ours connected (after a master restart the two connect apart).
+  while (!state_->requests_pub || state_->requests_pub.getNumSubscribers() == 0 ||
+         !state_->replies_sub || state_->replies_sub.getNumPublishers() == 0) {
     if (Clock::now() >= deadline) {
       throw InputError(name() + ": no anchorlab node listens on " + state_->node.request() +
                        " (is `anchorlab ros` running?)");
