@@ -61,6 +61,7 @@ std::shared_ptr<pipeline::Reasoner> reasonerFrom(const QCommandLineParser& parse
       threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   reasoner.filter.seed = params.seed;
   reasoner.filter.resample_below = params.resample_below;
+  reasoner.max_hidden = params.max_hidden;
   return std::make_shared<pipeline::DdcReasoner>(reasoner);
 }
 

@@ -197,6 +197,10 @@ reasoning:
   seed: 1
   # Resample when the effective sample size falls under this fraction of the particles.
   resample_below: 0.5
+  # Anchors kept hidden at once: past this, the one hidden longest is let go (it stays in the
+  # world model, lost, for the matcher to re-acquire). Each hidden anchor multiplies the
+  # hypotheses the particles must tell apart, so this bounds the reasoner's time per frame.
+  max_hidden: 4
   # A tracked anchor's position similarity to a percept: "particles" (weight-averaged
   # exp(-L2) over its particles, so a belief with two modes matches at either) or "mean"
   # (exp(-L2) to the particles' mean, the paper's feedback).

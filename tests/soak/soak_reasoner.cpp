@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
                                     pipeline::chooseMatcher(params.matcher_choice, params.rule_matcher));
   pipeline::DdcReasoner::Params reasoner_params;
   reasoner_params.filter.particles = params.reasoning.particles;
+  reasoner_params.max_hidden = params.reasoning.max_hidden;
   auto reasoner = std::make_shared<pipeline::DdcReasoner>(reasoner_params);
   pipeline::ReplayRunner runner(system);
   runner.setReasoner(reasoner);

@@ -143,6 +143,7 @@ void readReasoning(const Config& config, StageParams& params) {
   reader.read("threads", params.reasoning.threads);
   reader.read("seed", params.reasoning.seed);
   reader.read("resample_below", params.reasoning.resample_below);
+  reader.read("max_hidden", params.reasoning.max_hidden);
   std::string similarity = "particles";
   reader.read("position_similarity", similarity);
   std::string tracked_time = "observation";

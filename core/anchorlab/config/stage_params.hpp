@@ -26,6 +26,8 @@ struct ReasoningParams {
   std::size_t threads = 0;
   std::size_t seed = 1;
   double resample_below = 0.5;
+  /// Anchors the filter keeps hidden at once (DdcReasoner::Params::max_hidden).
+  std::size_t max_hidden = 4;
 };
 
 /// Every stage's parameters, as one YAML file sets them (keys in resources/config/anchorlab.yaml).

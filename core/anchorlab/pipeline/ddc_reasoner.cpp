@@ -85,6 +85,7 @@ DdcReasoner::DdcReasoner(Params params)
 
 std::string DdcReasoner::description() const {
   return "DDC particle filter (" + std::to_string(params_.filter.particles) + " particles, " +
+         "at most " + std::to_string(params_.max_hidden) + " hidden, " +
          std::to_string(params_.filter.threads) + " thread" +
          (params_.filter.threads == 1 ? "" : "s") + ", seed " +
          std::to_string(params_.filter.seed) + ", " + params_.model + ")";
@@ -94,7 +95,7 @@ std::vector<std::pair<std::string, anchoring::TrackBelief>> DdcReasoner::update(
     const anchoring::PermanentWorldModel& world, double time_s) {
   // The stream time, which the model measures how long an anchor has been hidden by.
   std::vector<std::string> evidence = {"observation(clock) ~= " + number(time_s)};
-  std::vector<std::string> unseen;
+  std::vector<const anchoring::Anchor*> hidden;
   for (const anchoring::Anchor& anchor : world.anchors()) {
     const std::string atom = DdcFilter::atom(anchor.id);
     ids_.insert(anchor.id);
@@ -107,8 +108,26 @@ std::vector<std::pair<std::string, anchoring::TrackBelief>> DdcReasoner::update(
                          ")");
       known_.insert(anchor.id);
     } else if (known_.count(anchor.id) != 0) {
-      evidence.push_back("observation(unseen(" + atom + ")) ~= true");
-      unseen.push_back(anchor.id);
+      hidden.push_back(&anchor);
+    }
+  }
+  // The most recently observed stay hidden, the others are let go; the evidence keeps the world
+  // model's order.
+  if (hidden.size() > params_.max_hidden) {
+    std::vector<const anchoring::Anchor*> newest_first = hidden;
+    std::stable_sort(newest_first.begin(), newest_first.end(),
+                     [](const anchoring::Anchor* a, const anchoring::Anchor* b) {
+                       return a->last_observed_s > b->last_observed_s;
+                     });
+    for (std::size_t i = params_.max_hidden; i < newest_first.size(); ++i) {
+      known_.erase(newest_first[i]->id);
+    }
+  }
+  std::vector<std::string> unseen;
+  for (const anchoring::Anchor* anchor : hidden) {
+    if (known_.count(anchor->id) != 0) {
+      evidence.push_back("observation(unseen(" + DdcFilter::atom(anchor->id) + ")) ~= true");
+      unseen.push_back(anchor->id);
     }
   }
   filter_.step(evidence);

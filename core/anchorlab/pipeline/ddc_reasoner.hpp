@@ -23,6 +23,12 @@ class DdcReasoner : public Reasoner {
     /// A model file, or "builtin:models/reasoning/NAME.pl".
     std::string model = reasoning::kDefaultModelName;
     reasoning::DdcFilter::Params filter;
+    /// Anchors kept hidden (known, not observed) at once: past this, those observed longest
+    /// ago are let go: no longer reported unseen, so the model drops them. Each hidden anchor
+    /// with several explanations (under cup 1 or cup 2) multiplies the distinct particles to
+    /// step; without a bound, objects of one shell game after another, explained as under the
+    /// next game's cups, took the step from 10 ms to over 400 ms (found by the soak).
+    std::size_t max_hidden = 4;
   };
 
   /// Loads the model. Throws InputError naming the file and line of every problem.

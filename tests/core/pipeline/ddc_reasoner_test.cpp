@@ -316,6 +316,52 @@ TEST(DdcReasonerTest, ABeliefNothingExplainsIsLetGo) {
   EXPECT_EQ(anchorIn(*played.snapshots[169], "block-1")->state, anchoring::AnchorState::kLost);
 }
 
+// Five blocks, each under its own cup, vanish one after another: the filter keeps the most
+// recently hidden max_hidden, and lets the ones hidden longest go (lost, for the matcher).
+TEST(DdcReasonerTest, AtMostMaxHiddenAnchorsAreKeptTheLongestHiddenAreLetGo) {
+  PerceptSequence sequence;
+  sequence.source = "test:many-hidden";
+  for (int i = 0; i < 40; ++i) {
+    PerceptFrame frame;
+    frame.time_s = 0.1 * i;
+    for (int k = 0; k < 5; ++k) {
+      frame.percepts.push_back(cup("cup-" + std::to_string(k), 0.3 * k, 0.0, frame.time_s));
+      if (i < 5 + 5 * k) {  // block k vanishes under cup k at 0.5 + 0.5 k s
+        anchoring::Percept b = block(0.3 * k, 0.0, frame.time_s);
+        b.truth_id = "block-" + std::to_string(k);
+        frame.percepts.push_back(b);
+      }
+    }
+    for (std::size_t p = 0; p < frame.percepts.size(); ++p) {
+      frame.percepts[p].id = "p" + std::to_string(p);
+    }
+    sequence.frames.push_back(std::move(frame));
+  }
+  const auto tracked = [](const Snapshot& snapshot) {
+    std::vector<std::string> ids;
+    for (const AnchorSummary& anchor : snapshot.anchors) {
+      if (anchor.state == anchoring::AnchorState::kTracked) {
+        ids.push_back(anchor.id);
+      }
+    }
+    return ids;
+  };
+  DdcReasoner::Params params;
+  params.filter.particles = 50;
+  params.max_hidden = 2;
+  const Played capped = play(sequence, std::make_shared<DdcReasoner>(params));
+  // The blocks were acquired in the order of their cups: block-1 (under cup-1) … block-5.
+  const Snapshot& last = *capped.snapshots.back();
+  EXPECT_EQ(tracked(last), (std::vector<std::string>{"block-4", "block-5"}));
+  EXPECT_EQ(anchorIn(last, "block-1")->state, anchoring::AnchorState::kLost);
+  ASSERT_NE(anchorIn(last, "block-5"), nullptr);
+  EXPECT_TRUE(anchorIn(last, "block-5")->belief.has_value());
+  // With room for all, all five stay under their cups.
+  params.max_hidden = 5;
+  const Played roomy = play(sequence, std::make_shared<DdcReasoner>(params));
+  EXPECT_EQ(tracked(*roomy.snapshots.back()).size(), 5u);
+}
+
 TEST(DdcReasonerTest, TheSameSeedGivesTheSameBeliefs) {
   const Played first = play(shellGame(0.08), shippedReasoner(100));
   const Played second = play(shellGame(0.08), shippedReasoner(100));
