@@ -2,23 +2,22 @@
 // this test is the camera (the shell game in kinect2_bridge layout) and the window in monitor
 // mode. The window shows the node's snapshots with the camera's images and the node's particles,
 // and annotation through its widgets is decided by the node and stored here.
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <string>
 #include <mutex>
 #include <optional>
-
-#include <csignal>
+#include <string>
 
 #include <QAction>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <boost/function.hpp>
 #include <gtest/gtest.h>
 #include <tf2_msgs/TFMessage.h>
-#include <boost/function.hpp>
 
 #include <anchorlab/learning/label_store.hpp>
 #include <anchorlab/ros/monitor_link.hpp>

@@ -1,10 +1,12 @@
 // The reasoner over generated games, without the camera and PCL (tests/soak, README "Soak"):
 // GAMES generated shell games one after another (seeds from SEED), their true-mask percepts
 // through the anchoring system and the DDC reasoner, and after each game one line: the
-// anchors of the world model, those the filter still tracks, and the reasoning time per frame.
+// anchors of the world model, those the filter still tracks, the reasoning time per frame and
+// the distinct particles it stepped (mean and most), which that time follows.
 // Shows whether the reasoner's working set stays bounded over a long session.
 //
 //   anchorlab_soak_reasoner [GAMES [SEED]]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,8 +27,8 @@ int main(int argc, char** argv) {
   const int games = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 300000;
   const config::StageParams params = config::readStageParams(config::Config::defaults());
-  anchoring::AnchoringSystem system(params.anchoring,
-                                    pipeline::chooseMatcher(params.matcher_choice, params.rule_matcher));
+  anchoring::AnchoringSystem system(
+      params.anchoring, pipeline::chooseMatcher(params.matcher_choice, params.rule_matcher));
   pipeline::DdcReasoner::Params reasoner_params;
   reasoner_params.filter.particles = params.reasoning.particles;
   reasoner_params.max_hidden = params.reasoning.max_hidden;
@@ -34,7 +36,9 @@ int main(int argc, char** argv) {
   pipeline::ReplayRunner runner(system);
   runner.setReasoner(reasoner);
   double offset_s = 0.0;
-  std::printf("game seed frames world_anchors tracked reasoning_ms_per_frame\n");
+  std::printf(
+      "game seed frames world_anchors tracked reasoning_ms_per_frame "
+      "distinct_particles_mean distinct_particles_max\n");
   for (int g = 0; g < games; ++g) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(g);
     pipeline::ScenarioSource source(sim::shellGameScenario(sim::randomShellGameSpec(seed)), seed,
@@ -42,6 +46,8 @@ int main(int argc, char** argv) {
     pipeline::PerceptFrame frame;
     double reasoning_ms = 0.0;
     std::size_t frames = 0;
+    std::size_t distinct_sum = 0;
+    std::size_t distinct_max = 0;
     double last_s = offset_s;
     while (source.next(frame)) {
       frame.time_s += offset_s;
@@ -56,11 +62,15 @@ int main(int argc, char** argv) {
         }
       }
       ++frames;
+      distinct_sum += reasoner->distinctParticles();
+      distinct_max = std::max(distinct_max, reasoner->distinctParticles());
     }
     offset_s = last_s + 1.0 / 30;
-    std::printf("%d %llu %zu %zu %zu %.1f\n", g + 1, static_cast<unsigned long long>(seed), frames,
-                system.world().anchors().size(), reasoner->trackedCount(),
-                frames > 0 ? reasoning_ms / static_cast<double>(frames) : 0.0);
+    std::printf("%d %llu %zu %zu %zu %.1f %.1f %zu\n", g + 1, static_cast<unsigned long long>(seed),
+                frames, system.world().anchors().size(), reasoner->trackedCount(),
+                frames > 0 ? reasoning_ms / static_cast<double>(frames) : 0.0,
+                frames > 0 ? static_cast<double>(distinct_sum) / static_cast<double>(frames) : 0.0,
+                distinct_max);
     std::fflush(stdout);
   }
   return 0;

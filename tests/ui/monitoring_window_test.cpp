@@ -326,9 +326,10 @@ TEST(MonitoringWindow, TheEventLoopStaysResponsiveAtFullSpeed) {
   ASSERT_GT(busy_ms.size(), 100u);
   std::sort(busy_ms.begin(), busy_ms.end());
   const double p99 = busy_ms[busy_ms.size() * 99 / 100];
-  std::printf("GUI-thread CPU between probes over %zu probes: median %.2f ms, p99 %.2f ms, "
-              "max %.2f ms\n",
-              busy_ms.size(), busy_ms[busy_ms.size() / 2], p99, busy_ms.back());
+  std::printf(
+      "GUI-thread CPU between probes over %zu probes: median %.2f ms, p99 %.2f ms, "
+      "max %.2f ms\n",
+      busy_ms.size(), busy_ms[busy_ms.size() / 2], p99, busy_ms.back());
   EXPECT_LT(p99, 50.0);
 }
 

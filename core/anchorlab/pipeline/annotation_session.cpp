@@ -41,7 +41,10 @@ void AnnotationSession::afterFrame(std::vector<anchoring::Percept> percepts,
                                    std::shared_ptr<const Snapshot> snapshot) {
   if (hasFrame() && (!snapshot || snapshot->frame > snapshot_->frame)) {
     past_.push_back(keepFrame());
-    while (past_.size() > kPastFrames) {
+    // By stream time as well as by count: a node slower than its camera (a frame a second)
+    // would otherwise hold an hour of candidates, and its memory grow for that hour.
+    const double newest_s = snapshot ? snapshot->time_s : past_.back().time_s;
+    while (past_.size() > kPastFrames || past_.front().time_s < newest_s - kPastSeconds) {
       past_.pop_front();
     }
   } else if (hasFrame()) {

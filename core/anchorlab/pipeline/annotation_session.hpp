@@ -17,10 +17,10 @@ namespace anchorlab::pipeline {
 /// A person's acquire / re-acquire decisions (the paper's Fig. 3) and class labels. On the
 /// newest frame, the frame's percepts and the system as it was before the frame are kept, so a
 /// decision re-decides the frame — the chosen anchor re-acquired, or a new object acquired —
-/// and can be undone. For the `kPastFrames` frames before it, each percept's best
-/// `kPastCandidates` anchors are kept with the similarities they had then, so a decision about
-/// a frame seen a moment ago is stored with that frame's similarities. It does not re-decide
-/// the anchors of the frames since; where it says a percept the system acquired as a new
+/// and can be undone. For the `kPastFrames` frames before it (of the last `kPastSeconds`), each
+/// percept's best `kPastCandidates` anchors are kept with the similarities they had then, so a
+/// decision about a frame seen a moment ago is stored with that frame's similarities. It does not
+/// re-decide the anchors of the frames since; where it says a percept the system acquired as a new
 /// anchor was an existing one, that correction applies from the next frame (applyCorrections:
 /// the new anchor is merged into the chosen one). Every decision
 /// goes to the label store in one transaction as it is made, so a killed process keeps all of
@@ -54,8 +54,10 @@ class AnnotationSession {
     bool done = false;
   };
 
-  /// Frames before the newest whose candidates are kept for annotation.
+  /// Frames before the newest whose candidates are kept for annotation: at most kPastFrames,
+  /// and only those of the last kPastSeconds of stream time (100 s: 3000 frames at 30 Hz).
   static constexpr std::size_t kPastFrames = 3000;
+  static constexpr double kPastSeconds = 100.0;
   /// Candidates kept per percept of such a frame (the window's number keys choose 1–9).
   static constexpr std::size_t kPastCandidates = 9;
 
@@ -193,7 +195,7 @@ class AnnotationSession {
   std::vector<anchoring::Percept> percepts_;
   anchoring::FrameDecision automatic_;
   std::shared_ptr<const Snapshot> snapshot_;
-  /// Earlier frames, oldest first, at most kPastFrames.
+  /// Earlier frames, oldest first, at most kPastFrames of the last kPastSeconds.
   std::deque<PastFrame> past_;
   /// Decisions made (newest last) and undone (newest undone last).
   std::vector<Made> done_;

@@ -40,6 +40,8 @@ class DdcReasoner : public Reasoner {
   std::vector<ReasonerAnswer> query(const std::string& goal) const override;
   /// Anchors the filter holds a belief about now (observed once, not yet let go).
   std::size_t trackedCount() const { return known_.size(); }
+  /// Distinct particles the filter holds (DdcFilter::distinctParticles): what a step costs.
+  std::size_t distinctParticles() const { return filter_.distinctParticles(); }
 
  private:
   /// The belief about `ids` (not observed) from the particles' pos/1, with the relations.

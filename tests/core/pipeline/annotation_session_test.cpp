@@ -205,9 +205,8 @@ TEST_F(AnnotationSessionTest, AnEarlierFrameIsLabelledWithItsOwnSimilarities) {
   EXPECT_EQ(session->store().rows()[0].similarities, then[0].similarities);
 
   // The newest frame still re-decides as before.
-  const auto redecided = session->decideAt(system, newest->frame, "p0",
-                                           session->candidates("p0", 3, std::nullopt),
-                                           std::nullopt, 5.0);
+  const auto redecided = session->decideAt(
+      system, newest->frame, "p0", session->candidates("p0", 3, std::nullopt), std::nullopt, 5.0);
   ASSERT_NE(redecided, nullptr);
   EXPECT_EQ(redecided->percepts[0].anchor_id, "cup-2");
 }
@@ -228,6 +227,21 @@ TEST_F(AnnotationSessionTest, FramesNotKeptAreRefused) {
   play(cups(0.0, 0.0), 0.0);
   EXPECT_FALSE(session->canAnnotate(first->frame));
   EXPECT_EQ(session->store().rowCount(), 0u);
+}
+
+TEST_F(AnnotationSessionTest, EarlierFramesAreKeptForTheLastHundredSecondsOfStreamTime) {
+  // A frame a second, as a node slower than its camera takes them: by count alone, 3000 frames
+  // of candidates would reach back (and grow the node's memory for) most of an hour.
+  std::vector<std::shared_ptr<const Snapshot>> played;
+  for (int i = 0; i <= 130; ++i) {
+    played.push_back(play(cups(1.0 * i, 0.0), 1.0 * i));
+  }
+  EXPECT_FALSE(session->canAnnotate(played[29]->frame));
+  EXPECT_THROW(session->candidatesAt(played[29]->frame, "p0", 3, std::nullopt),
+               std::invalid_argument);
+  EXPECT_TRUE(session->canAnnotate(played[30]->frame));  // 100 s before the newest
+  EXPECT_TRUE(session->canAnnotate(played[129]->frame));
+  EXPECT_EQ(session->candidatesAt(played[30]->frame, "p0", 3, std::nullopt).size(), 1u);
 }
 
 TEST_F(AnnotationSessionTest, ClassLabelsAreStoredAndUndoneLikeDecisions) {
@@ -319,8 +333,8 @@ TEST_F(AnnotationSessionTest, ACorrectionUndoneBeforeTheNextFrameIsDropped) {
   const auto reacquired = play(cups(2.0, 1.03), 2.0);
   play(cups(2.5, 1.04), 2.5);
   session->decideAt(system, reacquired->frame, "p0",
-                    session->candidatesAt(reacquired->frame, "p0", 3, std::nullopt),
-                    std::nullopt, 5.0);
+                    session->candidatesAt(reacquired->frame, "p0", 3, std::nullopt), std::nullopt,
+                    5.0);
   EXPECT_TRUE(session->pendingCorrection().empty());
 }
 

@@ -58,8 +58,8 @@ std::size_t mapBytesOf(const Map& map) {
 }  // namespace
 
 std::size_t SnapshotHistory::restBytesOf(const pipeline::Snapshot& snapshot) {
-  std::size_t bytes = sizeof(pipeline::Snapshot) + heapBytesOf(snapshot.matcher) +
-                      heapBytesOf(snapshot.reasoner);
+  std::size_t bytes =
+      sizeof(pipeline::Snapshot) + heapBytesOf(snapshot.matcher) + heapBytesOf(snapshot.reasoner);
   bytes += snapshot.percepts.capacity() * sizeof(pipeline::PerceptOutcome);
   for (const pipeline::PerceptOutcome& percept : snapshot.percepts) {
     bytes += heapBytesOf(percept.percept_id) + heapBytesOf(percept.anchor_id) +
@@ -68,7 +68,8 @@ std::size_t SnapshotHistory::restBytesOf(const pipeline::Snapshot& snapshot) {
   bytes += snapshot.anchors.capacity() * sizeof(pipeline::AnchorSummary);
   for (const pipeline::AnchorSummary& anchor : snapshot.anchors) {
     bytes += heapBytesOf(anchor.id) + heapBytesOf(anchor.class_label) +
-             heapBytesOf(anchor.color_word) + (anchor.merged_with ? heapBytesOf(*anchor.merged_with) : 0);
+             heapBytesOf(anchor.color_word) +
+             (anchor.merged_with ? heapBytesOf(*anchor.merged_with) : 0);
     if (anchor.belief) {
       bytes += anchor.belief->relations.capacity() * sizeof(anchoring::RelationBelief);
       for (const anchoring::RelationBelief& relation : anchor.belief->relations) {
