@@ -85,9 +85,9 @@ DdcReasoner::DdcReasoner(Params params)
 
 std::string DdcReasoner::description() const {
   return "DDC particle filter (" + std::to_string(params_.filter.particles) + " particles, " +
-         "at most " + std::to_string(params_.max_hidden) + " hidden, " +
          std::to_string(params_.filter.threads) + " thread" +
-         (params_.filter.threads == 1 ? "" : "s") + ", seed " +
+         (params_.filter.threads == 1 ? "" : "s") + ", at most " +
+         std::to_string(params_.max_hidden) + " hidden, seed " +
          std::to_string(params_.filter.seed) + ", " + params_.model + ")";
 }
 
