@@ -15,6 +15,22 @@ if(ANCHORLAB_ROS_FOUND)
   list(APPEND ANCHORLAB_FUZZ_TARGETS kinect2_messages:anchorlab_ros rosbag:anchorlab_ros)
 endif()
 
+# The DDC target is seeded from the shipped models themselves, not from copies that go stale:
+# each file as it is, and the shell game as one file with its includes inlined (a fuzz input is
+# one file, so an include would name nothing). Written at configure time.
+set(ANCHORLAB_DDC_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/ddc_model_seeds)
+set(shell_game_whole "")
+foreach(model anchoring occlusion shell-game)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/models/reasoning/${model}.pl lines)
+  foreach(line IN LISTS lines)
+    if(NOT line MATCHES "^:- include\\(")
+      string(APPEND shell_game_whole "${line}\n")
+    endif()
+  endforeach()
+endforeach()
+file(WRITE ${ANCHORLAB_DDC_SEEDS}/shell-game-whole.pl "${shell_game_whole}")
+set(ANCHORLAB_FUZZ_EXTRA_SEEDS_ddc_model ${PROJECT_SOURCE_DIR}/models/reasoning ${ANCHORLAB_DDC_SEEDS})
+
 foreach(entry IN LISTS ANCHORLAB_FUZZ_TARGETS)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)
@@ -26,7 +42,8 @@ foreach(entry IN LISTS ANCHORLAB_FUZZ_TARGETS)
   else()
     target_sources(anchorlab_fuzz_${name} PRIVATE fuzz_replay_main.cpp)
     add_test(NAME fuzz_corpus_${name}
-      COMMAND anchorlab_fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+      COMMAND anchorlab_fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+              ${ANCHORLAB_FUZZ_EXTRA_SEEDS_${name}})
     set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "fuzz")
   endif()
 endforeach()

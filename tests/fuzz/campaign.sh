@@ -36,6 +36,9 @@ for target in "${targets[@]}"; do
   corpus=$work/$target/corpus artifacts=$work/$target/artifacts/
   mkdir -p "$corpus" "$artifacts"
   cp -n "$root"/tests/fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null
+  if [ "$target" = ddc_model ]; then  # seeded from the shipped models (tests/fuzz/CMakeLists.txt)
+    cp -n "$root"/models/reasoning/*.pl "$build"/tests/fuzz/ddc_model_seeds/*.pl "$corpus"/
+  fi
   start=$(date +%s)
   "$binary" -runs="$runs" -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=20 \
     -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus" >"$work/$target/log" 2>&1
