@@ -19,6 +19,22 @@ extern const char kDdcFilterText[];
 
 namespace {
 
+// Releases, at the end of a call from C, the temporary text SWI-Prolog stacked during it (read
+// errors, messages, text conversions: its "stacked strings"). Prolog releases them when a
+// foreign predicate returns, and a call from C is none: without this every model load left five
+// to seven behind, and after some 190 000 loads the fuzzer saw SWI-Prolog abort the process with
+// "Too many stacked strings".
+class StackedStringsScope {
+ public:
+  StackedStringsScope() { PL_mark_string_buffers(&mark_); }
+  ~StackedStringsScope() { PL_release_string_buffers_from_mark(mark_); }
+  StackedStringsScope(const StackedStringsScope&) = delete;
+  StackedStringsScope& operator=(const StackedStringsScope&) = delete;
+
+ private:
+  buf_mark_t mark_ = 0;
+};
+
 // Text of a Prolog string or atom term.
 std::string textOf(term_t term) {
   char* chars = nullptr;
@@ -30,6 +46,7 @@ std::string textOf(term_t term) {
 
 // Loads the module `name` from `text` (Prolog source compiled into the binary).
 bool loadModuleText(const std::string& name, const char* text) {
+  const StackedStringsScope strings;
   const std::string goal_text =
       "T-(open_string(T, S), load_files(" + name + ", [stream(S)]), close(S))";
   const std::string source = text;
@@ -47,6 +64,7 @@ bool loadModuleText(const std::string& name, const char* text) {
 
 // Makes `model`'s text readable as ddc_model:ddc_builtin_model(Name, Text).
 bool registerBuiltinModel(const BuiltinModel& model) {
+  const StackedStringsScope strings;
   const std::string text = model.text;
   const fid_t frame = PL_open_foreign_frame();
   const term_t triple = PL_new_term_ref();
@@ -105,6 +123,14 @@ PrologEngine::PrologEngine() {
   }
 }
 
+std::uintptr_t PrologEngine::stackedStringsMark() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  attachThread();
+  buf_mark_t mark = 0;
+  PL_mark_string_buffers(&mark);
+  return mark;
+}
+
 void PrologEngine::attachThread() {
   if (PL_thread_self() == -1 && PL_thread_attach_engine(nullptr) < 0) {
     throw std::runtime_error("embedded Prolog: no engine for this thread");
@@ -114,6 +140,7 @@ void PrologEngine::attachThread() {
 void PrologEngine::consult(const std::string& path) {
   const std::lock_guard<std::mutex> lock(mutex_);
   attachThread();
+  const StackedStringsScope strings;
   const fid_t frame = PL_open_foreign_frame();
   const term_t args = PL_new_term_refs(2);
   static const predicate_t consult = PL_predicate("anchorlab_consult", 2, "anchorlab_bootstrap");
@@ -137,6 +164,7 @@ void PrologEngine::consult(const std::string& path) {
 std::vector<Bindings> PrologEngine::solutions(const std::string& goal, std::size_t limit) {
   const std::lock_guard<std::mutex> lock(mutex_);
   attachThread();
+  const StackedStringsScope strings;
   const fid_t frame = PL_open_foreign_frame();
   const term_t args = PL_new_term_refs(4);
   static const predicate_t solve = PL_predicate("anchorlab_solutions", 4, "anchorlab_bootstrap");
@@ -181,6 +209,7 @@ std::vector<Bindings> PrologEngine::solutions(const std::string& goal, std::size
 std::vector<double> PrologEngine::numbers(const std::string& goal, const std::string& variable) {
   const std::lock_guard<std::mutex> lock(mutex_);
   attachThread();
+  const StackedStringsScope strings;
   const fid_t frame = PL_open_foreign_frame();
   const term_t args = PL_new_term_refs(4);
   static const predicate_t read = PL_predicate("anchorlab_numbers", 4, "anchorlab_bootstrap");

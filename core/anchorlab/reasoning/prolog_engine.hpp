@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -39,6 +40,11 @@ class PrologEngine {
   /// does not parse, raises, fails, or binds something else. Reads the list without writing it
   /// as text: the coupling reads every particle's positions this way each frame.
   std::vector<double> numbers(const std::string& goal, const std::string& variable);
+
+  /// Where this thread's stack of SWI-Prolog's temporary text ("stacked strings") stands. Every
+  /// call above leaves it where it found it; a process whose calls left text behind was
+  /// aborted by SWI-Prolog after enough of them (found by the fuzzer).
+  std::uintptr_t stackedStringsMark();
 
   PrologEngine(const PrologEngine&) = delete;
   PrologEngine& operator=(const PrologEngine&) = delete;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <anchorlab/common/error.hpp>
+#include <anchorlab/reasoning/builtin_models.hpp>
 #include <anchorlab/reasoning/ddc_filter.hpp>
 #include <anchorlab/reasoning/prolog_engine.hpp>
 
@@ -271,6 +272,40 @@ TEST(DdcFilterClassTest, AnErrorInsideTheModelAtRunTimeIsAMessage) {
   DdcFilter filter(path, {100, 1, 0.5});
   EXPECT_THROW(filter.step({}), std::runtime_error);
   fs::remove(path);
+}
+
+// Found by the fuzzer: every model load left five to seven of SWI-Prolog's temporary strings
+// stacked (a call from C is not a foreign predicate, whose return releases them), and after
+// some 190 000 loads SWI-Prolog aborted the process with "Too many stacked strings". Loads
+// that succeed, loads refused, a model raising while sampled, and a query that raises now
+// leave the stack where they found it.
+TEST(DdcFilterClassTest, LoadsAndQueriesLeaveNoStackedStringsOfProlog) {
+  PrologEngine& prolog = PrologEngine::instance();
+  const std::string refused = std::string(ANCHORLAB_SOURCE_DIR) +
+                              "/tests/fuzz/corpus/ddc_model/errors.pl";  // many problems
+  const std::string raising =
+      test::writeTempFile("raising.pl", "x:t+1 ~ gaussian(M, 1) <- M is 1 / 0.\n");
+  const std::string bad_text = test::writeTempFile("bad-text.pl", std::string("po\0l(0)ru\xff.", 11));
+  const auto load = [](const std::string& path) {
+    try {
+      DdcFilter filter(path, {8, 1, 0.5});
+      filter.step({});
+    } catch (const std::exception&) {
+      // refused or raised: what this test checks is what the attempt left behind
+    }
+  };
+  const std::uintptr_t mark = prolog.stackedStringsMark();
+  for (int round = 0; round < 3; ++round) {
+    for (const std::string& path :
+         {std::string(kDefaultModelName), refused, raising, bad_text}) {
+      load(path);
+      EXPECT_EQ(prolog.stackedStringsMark(), mark) << "after loading " << path;
+    }
+    EXPECT_THROW(prolog.solutions("atom_length(X, _)"), std::runtime_error);
+    EXPECT_EQ(prolog.stackedStringsMark(), mark) << "after a query that raised";
+  }
+  fs::remove(raising);
+  fs::remove(bad_text);
 }
 
 }  // namespace
