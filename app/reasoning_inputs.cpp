@@ -62,6 +62,7 @@ std::shared_ptr<pipeline::Reasoner> reasonerFrom(const QCommandLineParser& parse
   reasoner.filter.seed = params.seed;
   reasoner.filter.resample_below = params.resample_below;
   reasoner.max_hidden = params.max_hidden;
+  reasoner.filter.max_distinct = params.max_distinct;
   return std::make_shared<pipeline::DdcReasoner>(reasoner);
 }
 

@@ -201,6 +201,10 @@ reasoning:
   # world model, lost, for the matcher to re-acquire). Each hidden anchor multiplies the
   # hypotheses the particles must tell apart, so this bounds the reasoner's time per frame.
   max_hidden: 4
+  # Distinct particles kept at once: past this, the particles are resampled to this many draws,
+  # which keeps every hypothesis of weight 1 / max_distinct or more. Each distinct particle
+  # costs one step of the model, so this bounds the time per frame; 0 is no bound.
+  max_distinct: 32
   # A tracked anchor's position similarity to a percept: "particles" (weight-averaged
   # exp(-L2) over its particles, so a belief with two modes matches at either) or "mean"
   # (exp(-L2) to the particles' mean, the paper's feedback).

@@ -5,7 +5,9 @@
 // the distinct particles it stepped (mean and most), which that time follows.
 // Shows whether the reasoner's working set stays bounded over a long session.
 //
-//   anchorlab_soak_reasoner [GAMES [SEED]]
+//   anchorlab_soak_reasoner [GAMES [SEED [MAX_DISTINCT]]]
+//
+// MAX_DISTINCT overrides reasoning.max_distinct (0: no bound), to compare the two in one run.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   pipeline::DdcReasoner::Params reasoner_params;
   reasoner_params.filter.particles = params.reasoning.particles;
   reasoner_params.max_hidden = params.reasoning.max_hidden;
+  reasoner_params.filter.max_distinct =
+      argc > 3 ? std::strtoull(argv[3], nullptr, 10) : params.reasoning.max_distinct;
   auto reasoner = std::make_shared<pipeline::DdcReasoner>(reasoner_params);
   pipeline::ReplayRunner runner(system);
   runner.setReasoner(reasoner);

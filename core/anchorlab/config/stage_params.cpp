@@ -144,6 +144,7 @@ void readReasoning(const Config& config, StageParams& params) {
   reader.read("seed", params.reasoning.seed);
   reader.read("resample_below", params.reasoning.resample_below);
   reader.read("max_hidden", params.reasoning.max_hidden);
+  reader.read("max_distinct", params.reasoning.max_distinct);
   std::string similarity = "particles";
   reader.read("position_similarity", similarity);
   std::string tracked_time = "observation";

@@ -28,6 +28,8 @@ struct ReasoningParams {
   double resample_below = 0.5;
   /// Anchors the filter keeps hidden at once (DdcReasoner::Params::max_hidden).
   std::size_t max_hidden = 4;
+  /// Distinct particles the filter keeps (DdcFilter::Params::max_distinct); 0: no bound.
+  std::size_t max_distinct = 32;
 };
 
 /// Every stage's parameters, as one YAML file sets them (keys in resources/config/anchorlab.yaml).

@@ -87,7 +87,11 @@ std::string DdcReasoner::description() const {
   return "DDC particle filter (" + std::to_string(params_.filter.particles) + " particles, " +
          std::to_string(params_.filter.threads) + " thread" +
          (params_.filter.threads == 1 ? "" : "s") + ", at most " +
-         std::to_string(params_.max_hidden) + " hidden, seed " +
+         std::to_string(params_.max_hidden) + " hidden" +
+         (params_.filter.max_distinct > 0
+              ? " and " + std::to_string(params_.filter.max_distinct) + " distinct"
+              : std::string()) +
+         ", seed " +
          std::to_string(params_.filter.seed) + ", " + params_.model + ")";
 }
 

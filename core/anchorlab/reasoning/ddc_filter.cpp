@@ -68,7 +68,8 @@ void DdcFilter::step(const std::vector<std::string>& evidence) {
   const std::vector<Bindings> rows = PrologEngine::instance().solutions(
       "ddc_filter:ddc_step(" + model_ + ", " + list + ", [resample_below(" +
       std::to_string(params_.resample_below) + "), threads(" +
-      std::to_string(std::max<std::size_t>(1, params_.threads)) + ")])");
+      std::to_string(std::max<std::size_t>(1, params_.threads)) + "), max_groups(" +
+      std::to_string(params_.max_distinct) + ")])");
   if (rows.empty()) {
     // A step that fails (rather than raises) would leave the belief where it was unseen.
     throw std::runtime_error("DDC filter: the step failed (a model goal failed where it must not)");

@@ -47,6 +47,13 @@ class DdcFilter {
     /// Threads that step the particles (blocks of distinct particles, each on a Prolog thread
     /// of its own). The beliefs are the same for every thread count.
     std::size_t threads = 1;
+    /// Distinct particles kept after a step: past this, the particles are resampled to this
+    /// many systematic draws (every hypothesis of weight 1 / max_distinct or more is kept).
+    /// A distinct particle whose step draws a random number is stepped in about
+    /// max_distinct × its share of the particles copies, not once per particle. A step costs
+    /// one call of the model per distinct particle and per copy, so this bounds it. 0: no
+    /// bound.
+    std::size_t max_distinct = 0;
   };
 
   /// Loads the model at `model_path`. Throws InputError naming every problem with its file

@@ -57,10 +57,13 @@ ddc_groups(Model, Groups) :-
 %!  ddc_step(+Model, +Evidence, +Options) is det.
 %   Evidence: a list of observation(Term) ~= Value. Options: resample_below(F) (fraction of the
 %   particle count, default 0.5), threads(K) (Prolog threads to step the groups on, default 1;
-%   the result is the same for every K).
+%   the result is the same for every K), max_groups(M) (distinct particles kept after the
+%   step, and about M copies stepped of the particles whose step draws; 0 for no bound, the
+%   default).
 ddc_step(Model, Evidence, Options) :-
     option_value(Options, resample_below(Fraction), 0.5),
     option_value(Options, threads(Threads), 1),
+    option_value(Options, max_groups(MaxGroups), 0),
     nb_getval(Model, filter(Gs, T, Seed, N)),
     ddc_ensure_tables(Model),
     Model:'$ddc_patterns'(Patterns),
@@ -70,15 +73,16 @@ ddc_step(Model, Evidence, Options) :-
     give_evidence(Evidence, Empty, Ev),
     numbered(Gs, 0, Numbered),
     Step = step(Model, Patterns, Evidence, Ev, Keeps),
-    step_blocks(Numbered, Step, Seed, T, Threads, Stepped),
+    step_blocks(Numbered, plan(Step, MaxGroups, N), Seed, T, Threads, Stepped),
     join_equal(Stepped, Joined),
     normalise(Joined, N, Normal),
     ess(Normal, ESS),
     (   ESS < Fraction * N
     ->  ddc_stream([Seed, T, -1]),
-        systematic_resample(Normal, N, Next)
-    ;   Next = Normal
+        systematic_resample(Normal, N, N, Resampled)
+    ;   Resampled = Normal
     ),
+    bound_groups(Resampled, N, MaxGroups, Seed, T, Next),
     T1 is T + 1,
     nb_setval(Model, filter(Next, T1, Seed, N)).
 
@@ -170,26 +174,40 @@ step_block(Numbered, Step, Seed, T, Stepped) :-
 
 hashed(g(W, N, S), H-g(W, N, S)) :- term_hash(S, H).
 
-% The successors of group I, prepended to the difference list.
-step_group(Step, EvCache, Seed, T, I-g(W, N, S), Out, Tail) :-
+% The successors of group I, prepended to the difference list. A group whose step draws is
+% stepped once per copy: one for each of its particles, or, under max_groups(MaxGroups), about
+% MaxGroups * N / Total copies (at least one), the N particles dealt among them in turn. Without
+% that a step that draws costs a call of the model for every particle, however few the groups.
+step_group(plan(Step, MaxGroups, Total), EvCache, Seed, T, I-g(W, N, S), Out, Tail) :-
     ddc_stream([Seed, T, I, 0]),
     ddc_step_state(Step, EvCache, S, S1, L, Draws),
     (   Draws =:= 0
     ->  W1 is W * L,
         Out = [g(W1, N, S1)|Tail]
-    ;   Wp is W / N,
-        W1 is Wp * L,
-        Out = [g(W1, 1, S1)|More],
-        step_copies(1, N, Step, EvCache, Seed, T, I, Wp, S, More, Tail)
+    ;   copies(MaxGroups, Total, N, Copies),
+        Wp is W / N,
+        share(0, Copies, N, N0),
+        W1 is Wp * N0 * L,
+        Out = [g(W1, N0, S1)|More],
+        step_copies(1, Copies, N, Step, EvCache, Seed, T, I, Wp, S, More, Tail)
     ).
 
-step_copies(C, N, _, _, _, _, _, _, _, Tail, Tail) :- C >= N, !.
-step_copies(C, N, Step, EvCache, Seed, T, I, Wp, S, [g(W1, 1, S1)|More], Tail) :-
+copies(0, _, N, N) :- !.
+copies(MaxGroups, Total, N, Copies) :-
+    Copies is min(N, max(1, ceiling(MaxGroups * N / Total))).
+
+% Particles of copy C among Copies copies sharing N particles.
+share(C, Copies, N, Count) :-
+    Count is ((C + 1) * N) // Copies - (C * N) // Copies.
+
+step_copies(C, Copies, _, _, _, _, _, _, _, _, Tail, Tail) :- C >= Copies, !.
+step_copies(C, Copies, N, Step, EvCache, Seed, T, I, Wp, S, [g(W1, K, S1)|More], Tail) :-
     ddc_stream([Seed, T, I, C]),
     ddc_step_state(Step, EvCache, S, S1, L, _),
-    W1 is Wp * L,
+    share(C, Copies, N, K),
+    W1 is Wp * K * L,
     C1 is C + 1,
-    step_copies(C1, N, Step, EvCache, Seed, T, I, Wp, S, More, Tail).
+    step_copies(C1, Copies, N, Step, EvCache, Seed, T, I, Wp, S, More, Tail).
 
 % Groups (Hash-Group) with equal states joined, in the order of their first one: equal states
 % are found by their hash, then compared.
@@ -236,28 +254,43 @@ normalise(Gs, Total0, Normal) :-
         maplist([g(_, N, S), g(W1, N, S)]>>(W1 is N / Total0), Gs, Normal)
     ).
 
-% One uniform offset, N equally spaced pointers into the cumulative weights: each group keeps
-% as many particles as pointers fall in its weight, each of weight 1 / N.
-systematic_resample(Gs, N, Out) :-
-    ddc_random_float(R),
-    U0 is R / N,
-    resample(Gs, 0.0, 0, N, U0, Out).
+% More than MaxGroups distinct particles: resampled to MaxGroups draws. A step costs a call of
+% the model per distinct particle, and hidden anchors with several explanations each, or with
+% sampled positions, multiply them up to every particle: in the soak's hour of games the step
+% went from 10 ms at one group to 300 ms and more at 300. MaxGroups systematic draws keep every
+% hypothesis of weight 1 / MaxGroups or more, and the others in proportion to their weight.
+bound_groups(Gs, N, MaxGroups, Seed, T, Out) :-
+    (   MaxGroups > 0, length(Gs, G), G > MaxGroups
+    ->  ddc_stream([Seed, T, -4]),
+        systematic_resample(Gs, MaxGroups, N, Out)
+    ;   Out = Gs
+    ).
 
-resample([], _, _, _, _, []).
-resample([g(W, _, S)|Rest], Cum, K, N, U0, Out) :-
+% K systematic draws over the cumulative weights, one uniform offset and K equally spaced
+% pointers, for N particles: the pointers are dealt the N particles in turn (pointer k the
+% particles from floor(k N / K) up), and each group keeps those of the pointers that fall in its
+% weight, each particle of weight 1 / N. K = N is the usual resampling; K < N, at most K
+% distinct particles. Needs K =< N.
+systematic_resample(Gs, K, N, Out) :-
+    ddc_random_float(R),
+    U0 is R / K,
+    resample(Gs, 0.0, 0, K, N, U0, Out).
+
+resample([], _, _, _, _, _, []).
+resample([g(W, _, S)|Rest], Cum, P, K, N, U0, Out) :-
     Cum1 is Cum + W,
     (   Rest == []
-    ->  K1 = N
-    ;   % the first pointer U0 + k / N at or past Cum1
-        K1 is max(K, min(N, ceiling((Cum1 - U0) * N)))
+    ->  P1 = K
+    ;   % the first pointer U0 + k / K at or past Cum1
+        P1 is max(P, min(K, ceiling((Cum1 - U0) * K)))
     ),
-    Count is K1 - K,
+    Count is (P1 * N) // K - (P * N) // K,
     (   Count > 0
     ->  W1 is Count / N,
         Out = [g(W1, Count, S)|Out1]
     ;   Out = Out1
     ),
-    resample(Rest, Cum1, K1, N, U0, Out1).
+    resample(Rest, Cum1, P1, K, N, U0, Out1).
 
 %!  ddc_query(+Model, +Goal, -Answers) is det.
 %   Answers: Instance-Probability for each distinct instance of Goal true in the current

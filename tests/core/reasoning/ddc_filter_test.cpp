@@ -88,6 +88,49 @@ positive:t+1 ~ val(B) <- x:t ~= V, ( V > 1 -> B = yes ; B = no ).
   fs::remove(path);
 }
 
+// Past max_distinct distinct particles, the filter resamples to that many draws: a step then
+// costs at most that many calls of the model, and the belief keeps its shape — the mean and
+// spread of a sampled gaussian, a discrete choice's probabilities to within 1 / max_distinct.
+TEST(DdcFilterClassTest, AtMostMaxDistinctParticlesAreKeptAndTheBeliefKeepsItsShape) {
+  const std::string path =
+      test::writeTempFile("bounded.pl", R"(x:t+1 ~ gaussian(0, 1) <- \+ x:t ~= _.
+x:t+1 ~ gaussian(X, 0.5) <- x:t ~= X.
+positive:t+1 ~ val(B) <- x:t ~= V, ( V > 1 -> B = yes ; B = no ).
+pick:t+1 ~ finite([0.7:left, 0.2:middle, 0.1:right]) <- \+ pick:t ~= _.
+pick:t+1 ~ val(P) <- pick:t ~= P.
+)");
+  DdcFilter::Params params{4000, 7, 0.5};
+  params.max_distinct = 50;
+  DdcFilter filter(path, params);
+  double mean = 0.0, square = 0.0;
+  for (int step = 0; step < 6; ++step) {
+    filter.step({});
+    EXPECT_LE(filter.distinctParticles(), 50u) << "step " << step;
+  }
+  EXPECT_EQ(filter.particleCount(), 4000u);
+  for (const QueryAnswer& answer : filter.query("pick ~= P")) {
+    const double expected = answer.instance.find("left") != std::string::npos     ? 0.7
+                            : answer.instance.find("middle") != std::string::npos ? 0.2
+                                                                                  : 0.1;
+    EXPECT_NEAR(answer.probability, expected, 1.0 / 50 + 0.03) << answer.instance;
+  }
+  // x after six steps: N(0, 1 + 5 * 0.5) = N(0, 3.5), whatever was kept of its samples.
+  for (const QueryAnswer& answer : filter.query("x ~= X")) {
+    const double x = std::stod(answer.instance.substr(answer.instance.find("=") + 1));
+    mean += answer.probability * x;
+    square += answer.probability * x * x;
+  }
+  EXPECT_NEAR(mean, 0.0, 0.6);
+  EXPECT_NEAR(square - mean * mean, 3.5, 1.2);
+  // Without the bound the same steps split the particles into thousands.
+  DdcFilter unbounded(path, {4000, 7, 0.5});
+  for (int step = 0; step < 3; ++step) {
+    unbounded.step({});
+  }
+  EXPECT_GT(unbounded.distinctParticles(), 3000u);
+  fs::remove(path);
+}
+
 // Blocks of particles stepped on several threads give the very same beliefs as one thread, and
 // equal particles are joined into one whatever stepped them.
 TEST(DdcFilterClassTest, TheThreadCountDoesNotChangeTheBeliefs) {
