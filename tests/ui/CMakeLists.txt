@@ -8,6 +8,7 @@ add_executable(anchorlab_ui_tests
   ui_test_main.cpp
   anchor_table_model_test.cpp
   event_log_model_test.cpp
+  anchor_thumbnails_test.cpp
   replay_controller_test.cpp
   main_window_test.cpp
   camera_view_test.cpp

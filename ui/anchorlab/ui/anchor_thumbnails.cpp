@@ -1,5 +1,7 @@
 #include <algorithm>
 
+#include <QSet>
+
 #include <anchorlab/ui/anchor_thumbnails.hpp>
 
 namespace anchorlab::ui {
@@ -36,8 +38,22 @@ void AnchorThumbnails::add(const SnapshotPtr& snapshot) {
       snapshot->view->bgr.empty()) {
     return;
   }
+  QSet<QString> shown;
   for (const pipeline::PerceptOutcome& outcome : snapshot->percepts) {
-    last_seen_.insert(QString::fromStdString(outcome.anchor_id), snapshot);
+    shown.insert(QString::fromStdString(outcome.anchor_id));
+  }
+  // An anchor this frame does not show keeps the picture of the last frame that did, cut now,
+  // so that frame can go.
+  for (auto it = last_seen_.begin(); it != last_seen_.end();) {
+    if (shown.contains(it.key())) {
+      ++it;
+      continue;
+    }
+    thumbnail(it.key());
+    it = last_seen_.erase(it);
+  }
+  for (const QString& anchor_id : shown) {
+    last_seen_.insert(anchor_id, snapshot);
   }
 }
 
@@ -46,12 +62,20 @@ void AnchorThumbnails::clear() {
   cut_.clear();
 }
 
+std::size_t AnchorThumbnails::heldSnapshots() const {
+  QSet<const pipeline::Snapshot*> held;
+  for (const SnapshotPtr& snapshot : last_seen_) {
+    held.insert(snapshot.get());
+  }
+  return static_cast<std::size_t>(held.size());
+}
+
 QImage AnchorThumbnails::thumbnail(const QString& anchor_id) const {
+  const auto cached = cut_.constFind(anchor_id);
   const SnapshotPtr snapshot = last_seen_.value(anchor_id);
   if (!snapshot) {
-    return {};
+    return cached != cut_.constEnd() ? cached->second : QImage();
   }
-  const auto cached = cut_.constFind(anchor_id);
   if (cached != cut_.constEnd() && cached->first == snapshot->frame) {
     return cached->second;
   }
