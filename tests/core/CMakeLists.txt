@@ -32,6 +32,7 @@ add_executable(anchorlab_core_tests
   pipeline/annotation_protocol_test.cpp
   pipeline/request_gate_test.cpp
   pipeline/class_labels_test.cpp
+  pipeline/run_stats_log_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp

@@ -40,10 +40,11 @@ if [ "$only" != window ]; then
   until rostopic list >/dev/null 2>&1; do sleep 0.5; done
   "$app" ros --stats "$out/node.jsonl" >"$out/node.log" 2>&1 & pids+=($!)
   "$app" --monitor --stats "$out/monitor.jsonl" >"$out/monitor.log" 2>&1 & pids+=($!)
-  "$camera" --seed 100000 >"$out/camera.log" 2>&1 & pids+=($!)
+  # Seeds far from those the tracking figures are tuned on (1–30) and scored on (100001–100060).
+  "$camera" --seed 500000 >"$out/camera.log" 2>&1 & pids+=($!)
 fi
 if [ "$only" != ros ]; then
-  "$app" --scenario games:200000 --stats "$out/window.jsonl" >"$out/window.log" 2>&1 & pids+=($!)
+  "$app" --scenario games:600000 --stats "$out/window.jsonl" >"$out/window.log" 2>&1 & pids+=($!)
 fi
 echo "soak.sh: running for $minutes minutes; figures in $out"
 end=$(($(date +%s) + minutes * 60))
@@ -58,4 +59,8 @@ while [ "$(date +%s)" -lt "$end" ]; do
 done
 stop
 trap - EXIT
+for figures in "$out"/*.jsonl; do
+  /usr/bin/python3 "$root/tests/app/validate_json.py" --jsonl \
+    "$root/resources/schemas/run-stats.schema.json" "$figures" || exit 1
+done
 /usr/bin/python3 "$root/tests/soak/plot.py" "$out"

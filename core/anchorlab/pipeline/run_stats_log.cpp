@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <ctime>
+
 #include <nlohmann/json.hpp>
 
 #include <anchorlab/common/error.hpp>
@@ -16,12 +19,21 @@ double residentMegabytes() {
   return 0.0;
 }
 
+double processCpuSeconds() {
+  timespec now{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now) != 0) {
+    return 0.0;
+  }
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
 RunStatsLog::RunStatsLog(const std::string& path, double interval_s)
     : path_(path),
       out_(path, std::ios::app),
       interval_s_(interval_s),
       start_(std::chrono::steady_clock::now()),
-      interval_start_(start_) {
+      interval_start_(start_),
+      cpu_at_interval_start_s_(processCpuSeconds()) {
   if (!out_) {
     throw InputError(path + ": cannot open for the run's figures");
   }
@@ -49,6 +61,8 @@ void RunStatsLog::add(const Snapshot& snapshot, const std::map<std::string, doub
 
 void RunStatsLog::write(const std::map<std::string, double>& extra) {
   const auto now = std::chrono::steady_clock::now();
+  const double cpu_s = processCpuSeconds();
+  const double interval_cpu_s = std::max(0.0, cpu_s - cpu_at_interval_start_s_);
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, s] : stages_) {
     stages[stage] = {{"mean", s.count > 0 ? s.sum_ms / static_cast<double>(s.count) : 0.0},
@@ -62,11 +76,15 @@ void RunStatsLog::write(const std::map<std::string, double>& extra) {
       {"skipped", skipped_ >= skipped_at_start_ ? skipped_ - skipped_at_start_ : skipped_},
       {"stream_s", stream_s_},
       {"rss_mb", residentMegabytes()},
+      {"cpu_s", interval_cpu_s},
+      {"cpu_ms_per_frame",
+       frames_ > 0 ? 1000.0 * interval_cpu_s / static_cast<double>(frames_) : 0.0},
       {"stage_ms", std::move(stages)},
       {"extra", extra}};
   out_ << line.dump() << '\n';
   out_.flush();
   frames_ = 0;
+  cpu_at_interval_start_s_ = cpu_s;
   skipped_at_start_ = skipped_;
   stages_.clear();
 }

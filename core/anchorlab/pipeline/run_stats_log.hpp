@@ -12,8 +12,11 @@ namespace anchorlab::pipeline {
 
 /// Figures of a long run, one JSON line per interval (README "Soak";
 /// resources/schemas/run-stats.schema.json): the frames processed and skipped in the interval,
-/// the mean and largest milliseconds of every stage, the stream time reached, and the process's
-/// resident memory, plus whatever the owner adds (the window's history size). `anchorlab ros
+/// the mean and largest milliseconds of every stage, the stream time reached, the process's
+/// resident memory and the CPU time it used per frame, plus whatever the owner adds (the
+/// window's history size). The stage times are wall-clock and grow when other processes
+/// compete for the cores; the CPU time per frame does not, so a run on a loaded machine can
+/// tell a slowdown of its own from one of the machine. `anchorlab ros
 /// --stats FILE` and the window's `--stats FILE` write it; tests/soak/ plots it.
 class RunStatsLog {
  public:
@@ -38,6 +41,7 @@ class RunStatsLog {
   double interval_s_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point interval_start_;
+  double cpu_at_interval_start_s_ = 0.0;
   std::size_t frames_ = 0;
   std::size_t skipped_at_start_ = 0;
   std::size_t skipped_ = 0;
@@ -47,5 +51,8 @@ class RunStatsLog {
 
 /// This process's resident memory in MB (VmRSS of /proc/self/status), or 0 where unknown.
 double residentMegabytes();
+
+/// The CPU time this process has used so far, all its threads, user and system, in seconds.
+double processCpuSeconds();
 
 }  // namespace anchorlab::pipeline
