@@ -38,6 +38,14 @@ if(ANCHORLAB_SANITIZE AND NOT ANCHORLAB_FUZZ)
   endif()
   add_link_options(-fsanitize=${ANCHORLAB_SANITIZE})
 endif()
+# Instrumented code runs 2-5 times slower: the tests' time limits grow with it.
+if(ANCHORLAB_SANITIZE AND NOT ANCHORLAB_FUZZ)
+  set(default_timeout_factor 4)
+else()
+  set(default_timeout_factor 1)
+endif()
+set(ANCHORLAB_TEST_TIMEOUT_FACTOR ${default_timeout_factor} CACHE STRING
+    "The tests' time limits (CTest TIMEOUT) are multiplied by this")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Ccache)

@@ -73,3 +73,5 @@ add_test(NAME app_cli_own_classes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_own_classes_test.sh
           $<TARGET_FILE:anchorlab> ${ANCHORLAB_PYTHON3} ${PROJECT_SOURCE_DIR})
 set_tests_properties(app_cli_own_classes PROPERTIES LABELS "app" TIMEOUT 300)
+
+anchorlab_scale_test_timeouts()

@@ -55,3 +55,5 @@ target_link_libraries(anchorlab_ros_recorder_tests PRIVATE anchorlab_ros anchorl
                                                            GTest::gtest_main anchorlab_warnings)
 add_test(NAME ros_recorder COMMAND anchorlab_ros_recorder_tests)
 set_tests_properties(ros_recorder PROPERTIES LABELS "ros" TIMEOUT 300)
+
+anchorlab_scale_test_timeouts()
