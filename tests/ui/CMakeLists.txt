@@ -27,10 +27,16 @@ target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_ui anchorlab_reasonin
                                                  VTK::RenderingCore anchorlab_warnings)
 # The training dialog's tests write stores of generated labelled pairs.
 target_link_libraries(anchorlab_ui_tests PRIVATE anchorlab_test_support)
-add_test(NAME ui_tests COMMAND anchorlab_ui_tests)
-set_tests_properties(ui_tests PROPERTIES
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1"
-  LABELS "ui")
+# Four shards of the cases (gtest's GTEST_SHARD_INDEX), so that CTest runs them side by side:
+# one process for all of them was the suite's longest test (216 s under load).
+set(ui_shards 4)
+math(EXPR last_ui_shard "${ui_shards} - 1")
+foreach(shard RANGE ${last_ui_shard})
+  add_test(NAME ui_tests_${shard} COMMAND anchorlab_ui_tests)
+  set_tests_properties(ui_tests_${shard} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QPA_OFFSCREEN_NO_GLX=1;GTEST_TOTAL_SHARDS=${ui_shards};GTEST_SHARD_INDEX=${shard}"
+    LABELS "ui")
+endforeach()
 
 # Tests that render with OpenGL: they need a display (Xvfb will do), so they carry the label
 # "gl", which packaging/test.sh leaves out without DISPLAY; without GL they skip.
