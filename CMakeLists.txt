@@ -38,6 +38,14 @@ if(ANCHORLAB_SANITIZE AND NOT ANCHORLAB_FUZZ)
   endif()
   add_link_options(-fsanitize=${ANCHORLAB_SANITIZE})
 endif()
+# Eigen assumes malloc is not 16-byte aligned when it sees __SANITIZE_ADDRESS__ and then frees
+# through its own header byte, while Debian's PCL, built without sanitizers, allocates with
+# plain malloc: a cloud or vector PCL made and anchorlab frees is read before its start (the
+# first AddressSanitizer run of the suite: 18 tests, all in PCL's plane segmentation). glibc's
+# and AddressSanitizer's malloc both align to 16 bytes on x86-64, so tell Eigen so, as PCL was.
+if(ANCHORLAB_SANITIZE MATCHES "address" OR ANCHORLAB_FUZZ)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 # Instrumented code runs 2-5 times slower: the tests' time limits grow with it.
 if(ANCHORLAB_SANITIZE AND NOT ANCHORLAB_FUZZ)
   set(default_timeout_factor 4)
