@@ -53,7 +53,7 @@ struct RunStatsLogTest : ::testing::Test {
 
 TEST_F(RunStatsLogTest, AnIntervalsLineHoldsItsFramesStagesSkipsMemoryAndCpuPerFrame) {
   {
-    // An interval of a whole hour: only the frame that ends it (below) writes.
+    // An interval of a whole hour: two frames within it write no line.
     RunStatsLog log(path, 3600.0);
     log.add(frameWith(0.5, 10.0, 2.0, 3));
     log.add(frameWith(1.0, 30.0, 4.0, 7));
