@@ -82,16 +82,19 @@ for _ in $(seq 50); do
   sleep 0.2
 done
 # The window's monitor subscribes to the camera as well, and --wait-for-subscribers is content
-# with it alone; the node, a process of its own, starts slower. Unless the node also listens to
-# the camera, and the window to the node's snapshots, the bag can play before the node hears it
-# and the window then waits for a snapshot that never comes (2 of 3 runs on a loaded machine).
+# with it alone; the node, a process of its own, starts slower. The master listing the node as a
+# subscriber is not enough either: roscpp connects each topic on its own, after the master tells
+# the publisher, and what is published before a topic's connection is up is lost. On 24 December
+# 2026 a fresh machine's node counted 18 of the 6 frames' 24 messages and never had a complete
+# frame (one topic connected after its last message), though the master listed both subscribers. So the camera
+# here plays on a loop, as a live camera would, until the window has its frame and goes.
 window_node_ready() {
   [ "$(subscribers_of /kinect2/qhd/points)" -ge 2 ] &&
     [ "$(publishers_of "/anchorlab_window_$window_app/snapshot")" -ge 1 ] &&
     [ "$(subscribers_of "/anchorlab_window_$window_app/snapshot")" -ge 1 ]
 }
 check "the window's node subscribes to the camera and the window to the node" wait_until 90 window_node_ready
-play_bag "$work/live.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
+play_bag -l "$work/live.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
   /kinect2/qhd/image_depth_rect /kinect2/qhd/camera_info
 wait "$window_pid"
 window_code=$?

@@ -33,6 +33,7 @@ add_executable(anchorlab_core_tests
   pipeline/request_gate_test.cpp
   pipeline/class_labels_test.cpp
   pipeline/run_stats_log_test.cpp
+  pipeline/frame_view_test.cpp
   sim/camera_test.cpp
   sim/renderer_test.cpp
   sim/oracle_segmenter_test.cpp

@@ -42,8 +42,10 @@ FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
     return view;
   }
   const Eigen::Isometry3f to_target = frame.camera_to_target.cast<float>();
-  view.cloud_points.reserve(static_cast<std::size_t>(frame.points.total()) /
-                            static_cast<std::size_t>(view.cloud_step * view.cloud_step));
+  const std::size_t most = static_cast<std::size_t>(frame.points.total()) /
+                          static_cast<std::size_t>(view.cloud_step * view.cloud_step);
+  view.cloud_points.reserve(most);
+  view.cloud_rgb.reserve(most);
   for (int v = 0; v < frame.points.rows; v += view.cloud_step) {
     const auto* row = frame.points.ptr<cv::Vec3f>(v);
     const auto* colours = coloured ? frame.bgr.ptr<cv::Vec3b>(v) : nullptr;
@@ -61,7 +63,33 @@ FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
       }
     }
   }
+  // Invalid points leave the reserve partly unused; histories keep thousands of views, so the
+  // vectors give the rest back (the heap profile of the soak found the colours grown to twice
+  // their size by push_back).
+  view.cloud_points.shrink_to_fit();
+  view.cloud_rgb.shrink_to_fit();
   return view;
+}
+
+namespace {
+
+std::size_t matBytesOf(const cv::Mat& mat) { return mat.total() * mat.elemSize(); }
+
+}  // namespace
+
+std::size_t heapBytesOf(const FrameView& view) {
+  std::size_t bytes = matBytesOf(view.bgr) + matBytesOf(view.depth_mm) +
+                      view.cloud_points.capacity() * sizeof(Eigen::Vector3f) +
+                      view.cloud_rgb.capacity() * sizeof(view.cloud_rgb[0]) +
+                      view.table_xy.capacity() * sizeof(Eigen::Vector2d) +
+                      view.outlines.capacity() * sizeof(PerceptOutline);
+  for (const PerceptOutline& outline : view.outlines) {
+    bytes += matBytesOf(outline.mask) + outline.contours.capacity() * sizeof(outline.contours[0]);
+    for (const std::vector<cv::Point>& contour : outline.contours) {
+      bytes += contour.capacity() * sizeof(cv::Point);
+    }
+  }
+  return bytes;
 }
 
 void addOutline(FrameView& view, const std::string& percept_id, const cv::Mat& mask) {

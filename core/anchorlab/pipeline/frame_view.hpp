@@ -92,6 +92,10 @@ struct FrameView {
 /// A view of `frame`'s images and cloud (every `cloud_step`-th point, ≥ 1), without outlines.
 FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step = 2);
 
+/// The heap memory `view` holds: its images, the capacity of its cloud and table vectors and its
+/// outlines' contours and masks, bytes (what a history of views is budgeted by).
+std::size_t heapBytesOf(const FrameView& view);
+
 /// Appends `percept_id`'s outline, traced from `mask` (CV_8UC1, non-zero on the percept).
 void addOutline(FrameView& view, const std::string& percept_id, const cv::Mat& mask);
 

@@ -103,10 +103,7 @@ std::size_t SnapshotHistory::viewBytesOf(const pipeline::Snapshot& snapshot) {
   if (!snapshot.view) {
     return particles;
   }
-  const pipeline::FrameView& view = *snapshot.view;
-  return particles + view.bgr.total() * view.bgr.elemSize() +
-         view.depth_mm.total() * view.depth_mm.elemSize() +
-         view.cloud_points.size() * (sizeof(Eigen::Vector3f) + 3);
+  return particles + pipeline::heapBytesOf(*snapshot.view);
 }
 
 void SnapshotHistory::add(const SnapshotPtr& snapshot) {
