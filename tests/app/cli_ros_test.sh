@@ -86,8 +86,10 @@ done
 # subscriber is not enough either: roscpp connects each topic on its own, after the master tells
 # the publisher, and what is published before a topic's connection is up is lost. On 24 December
 # 2026 a fresh machine's node counted 18 of the 6 frames' 24 messages and never had a complete
-# frame (one topic connected after its last message), though the master listed both subscribers. So the camera
-# here plays on a loop, as a live camera would, until the window has its frame and goes.
+# frame, though the master listed both subscribers (a topic connected late, or a burst of
+# frames overflowed a queue; see kCameraQueue in ros/anchorlab/ros/ros_topic_source.cpp). So
+# the camera here plays on a loop, as a live camera would, until the window has its frame and
+# goes.
 window_node_ready() {
   [ "$(subscribers_of /kinect2/qhd/points)" -ge 2 ] &&
     [ "$(publishers_of "/anchorlab_window_$window_app/snapshot")" -ge 1 ] &&

@@ -43,7 +43,7 @@ FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
   }
   const Eigen::Isometry3f to_target = frame.camera_to_target.cast<float>();
   const std::size_t most = static_cast<std::size_t>(frame.points.total()) /
-                          static_cast<std::size_t>(view.cloud_step * view.cloud_step);
+                           static_cast<std::size_t>(view.cloud_step * view.cloud_step);
   view.cloud_points.reserve(most);
   view.cloud_rgb.reserve(most);
   for (int v = 0; v < frame.points.rows; v += view.cloud_step) {
@@ -73,7 +73,9 @@ FrameView makeFrameView(const sensing::RgbdFrame& frame, int cloud_step) {
 
 namespace {
 
-std::size_t matBytesOf(const cv::Mat& mat) { return mat.total() * mat.elemSize(); }
+std::size_t matBytesOf(const cv::Mat& mat) {
+  return mat.total() * mat.elemSize();
+}
 
 }  // namespace
 

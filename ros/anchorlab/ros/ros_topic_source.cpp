@@ -2,6 +2,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -18,7 +19,20 @@
 #include <anchorlab/ros/stamp_synchronizer.hpp>
 
 namespace anchorlab::ros {
-namespace {}  // namespace
+namespace {
+
+// Messages roscpp keeps per camera topic until the spinner takes them. A frame is four messages
+// on four connections, and a player or driver that falls behind sends the frames it owes in a
+// burst: with 2, a burst of three frames or more loses some topics' messages of the older
+// frames, and those stamps never complete. Twice in the suite under a second build, frames went
+// missing that way or another (a skipped count short of 5 of 6 frames; a window whose node had 18
+// of 24 messages and no frame), and 32 runs of the first alone under the same load did not show
+// it again, so which way is not known. The synchroniser and setKeptFrames decide which frames
+// are kept; this only has to hold a burst: 6 frames, 0.2 s of a 30 Hz camera (about 100 MB of
+// qHD clouds at worst, and only while the spinner is behind).
+constexpr std::uint32_t kCameraQueue = 6;
+
+}  // namespace
 
 struct RosTopicSource::Node {
   explicit Node(Kinect2Topics wanted) : topics(std::move(wanted)) {}
@@ -103,10 +117,12 @@ struct RosTopicSource::Node {
           const std::lock_guard<std::mutex> lock(mutex);
           keep(sync.add(m));
         };
-    subscribers.push_back(nh.subscribe<sensor_msgs::PointCloud2>(topics.points(), 2, on_points));
-    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.color(), 2, on_color));
-    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.depth(), 2, on_depth));
-    subscribers.push_back(nh.subscribe<sensor_msgs::CameraInfo>(topics.cameraInfo(), 2, on_info));
+    subscribers.push_back(
+        nh.subscribe<sensor_msgs::PointCloud2>(topics.points(), kCameraQueue, on_points));
+    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.color(), kCameraQueue, on_color));
+    subscribers.push_back(nh.subscribe<sensor_msgs::Image>(topics.depth(), kCameraQueue, on_depth));
+    subscribers.push_back(
+        nh.subscribe<sensor_msgs::CameraInfo>(topics.cameraInfo(), kCameraQueue, on_info));
     // Latched: a subscriber gets the pose whenever it comes.
     const boost::function<void(const tf2_msgs::TFMessage::ConstPtr&)> on_pose =
         [this](const tf2_msgs::TFMessage::ConstPtr& m) {
