@@ -22,14 +22,14 @@ namespace anchorlab::ros {
 namespace {
 
 // Messages roscpp keeps per camera topic until the spinner takes them. A frame is four messages
-// on four connections, and a player or driver that falls behind sends the frames it owes in a
-// burst: with 2, a burst of three frames or more loses some topics' messages of the older
-// frames, and those stamps never complete. Twice in the suite under a second build, frames went
-// missing that way or another (a skipped count short of 5 of 6 frames; a window whose node had 18
-// of 24 messages and no frame), and 32 runs of the first alone under the same load did not show
-// it again, so which way is not known. The synchroniser and setKeptFrames decide which frames
-// are kept; this only has to hold a burst: 6 frames, 0.2 s of a 30 Hz camera (about 100 MB of
-// qHD clouds at worst, and only while the spinner is behind).
+// on four connections, and a player or driver that falls behind, or a spinner that does, makes
+// a burst: with 2, a burst of three frames or more loses some topics' messages of the older
+// frames, and those stamps never complete. Seen in the suite under a second build: a window's
+// node, with a six-frame bag playing on a loop, warned on each pass that the first five stamps
+// lacked messages and had only the sixth; once, the behind-consumer test counted fewer than 5 of
+// 6 frames skipped. The synchroniser and setKeptFrames decide which frames are kept; this only
+// has to hold a burst: 6 frames, 0.2 s of a 30 Hz camera (about 100 MB of qHD clouds at worst,
+// and only while the spinner is behind).
 constexpr std::uint32_t kCameraQueue = 6;
 
 }  // namespace
