@@ -72,6 +72,7 @@ import json, sys; r = json.load(open('$work/live.json'))
 sys.exit(0 if r['input']['kind'] == 'ros' and len(r['frames']) >= 2 and r['summary']['anchors'] >= 2 else 1)"
 # The window on live topics: it starts its own `anchorlab ros` node and monitors it; the
 # screenshot and the exported anchors are of a live frame, and the node goes with the window.
+"$anchorlab" export --scenario simple-occlusion --frames 30 --bag "$work/window.bag" >/dev/null 2>&1
 QT_QPA_PLATFORM=offscreen timeout 300 "$anchorlab" --ros --no-reasoning --screenshot "$work/live.png" \
   --after 0.1 --export-anchors "$work/live-anchors.json" >"$work/window-ros.out" 2>&1 &
 window_pid=$!
@@ -82,21 +83,19 @@ for _ in $(seq 50); do
   sleep 0.2
 done
 # The window's monitor subscribes to the camera as well, and --wait-for-subscribers is content
-# with it alone; the node, a process of its own, starts slower. The master listing the node as a
-# subscriber is not enough either: roscpp connects each topic on its own, after the master tells
-# the publisher, and what is published before a topic's connection is up is lost. On 24 December
-# 2026 a fresh machine's node counted 18 of the 6 frames' 24 messages and never had a complete
-# frame, though the master listed both subscribers (a topic connected late, or a burst of
-# frames overflowed a queue; see kCameraQueue in ros/anchorlab/ros/ros_topic_source.cpp). So
-# the camera here plays on a loop, as a live camera would, until the window has its frame and
-# goes.
+# with it alone; the node, a process of its own, starts slower, so the bag waits until the node
+# listens to the camera and the window to the node. Under a second build a node still lost
+# messages (kCameraQueue in ros/anchorlab/ros/ros_topic_source.cpp): on 24 December 2026 it had
+# only the sixth of six frames, whose stream time is then 0, before the screenshot's 0.1 s, and
+# the window waited for ever (stamps never go back, so playing the bag again did not help). So
+# this camera sends 30 frames, one second.
 window_node_ready() {
   [ "$(subscribers_of /kinect2/qhd/points)" -ge 2 ] &&
     [ "$(publishers_of "/anchorlab_window_$window_app/snapshot")" -ge 1 ] &&
     [ "$(subscribers_of "/anchorlab_window_$window_app/snapshot")" -ge 1 ]
 }
 check "the window's node subscribes to the camera and the window to the node" wait_until 90 window_node_ready
-play_bag -l "$work/live.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
+play_bag "$work/window.bag" --topics /kinect2/qhd/points /kinect2/qhd/image_color_rect \
   /kinect2/qhd/image_depth_rect /kinect2/qhd/camera_info
 wait "$window_pid"
 window_code=$?
